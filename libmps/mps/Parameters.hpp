@@ -19,6 +19,7 @@ struct SchemeSettings {
     std::string laplacian = "standard";        // standard | HL
     std::string gradient = "standard";         // standard | CMPS | corrected
     std::string freeSurface = "numberDensity"; // numberDensity | neighbourCount | distribution | mixed
+    std::string surfacePressure = "zero";      // zero | hydrostatic
     std::string stabilisation = "collision";   // collision | dynamic | none
     double mixedBlending = 0.01;               // gamma of the number-density part of `mixed` [-]
     double neighbourCountThreshold = 0.85;     // surface if N < this N0 [-]

@@ -34,6 +34,7 @@ Simulation::Simulation(Parameters parameters, Particles particles, double startT
     laplacian_ = Registry<LaplacianScheme>::instance().create(names.laplacian, context);
     gradient_ = Registry<GradientScheme>::instance().create(names.gradient, context);
     freeSurface_ = Registry<FreeSurfaceScheme>::instance().create(names.freeSurface, context);
+    surfacePressure_ = Registry<SurfacePressure>::instance().create(names.surfacePressure, context);
     stabilisation_ = Registry<Stabilisation>::instance().create(names.stabilisation, context);
     initialPosition_ = particles_.position;
     neighbours_.build(particles_.position, std::max(numberDensityKernel_.radius, laplacianKernel_.radius));
@@ -100,8 +101,9 @@ StepReport Simulation::advance(double deltaT) {
     numberDensity(p.position, neighbours_, numberDensityKernel_.radius, p.numberDensity);
     const StepState state{p, neighbours_, deltaT, parameters_.density};
     report.surfaceParticles = freeSurface_->detect(state, surface_);
+    surfacePressure_->compute(state, surface_, surfaceValue_);
     sourceTerm_->compute(state, source_);
-    report.pressure = pressureEquation_.solve(p, neighbours_, *laplacian_, source_, surface_);
+    report.pressure = pressureEquation_.solve(p, neighbours_, *laplacian_, source_, surface_, surfaceValue_);
     lap(t.operators);
     t.operators -= report.pressure.assemblySeconds + report.pressure.solveSeconds;
     t.assembly = report.pressure.assemblySeconds;

@@ -77,6 +77,7 @@ private:
     std::unique_ptr<LaplacianScheme> laplacian_;
     std::unique_ptr<GradientScheme> gradient_;
     std::unique_ptr<FreeSurfaceScheme> freeSurface_;
+    std::unique_ptr<SurfacePressure> surfacePressure_;
     std::unique_ptr<Stabilisation> stabilisation_;
     NeighbourList neighbours_;
     PressurePoisson pressureEquation_;
@@ -89,6 +90,7 @@ private:
     std::vector<Vector> viscous_;
     std::vector<Vector> pressureGradient_;
     std::vector<char> surface_;
+    std::vector<double> surfaceValue_; // the surface particles' pressure [Pa]
     std::vector<double> source_;
 };
 

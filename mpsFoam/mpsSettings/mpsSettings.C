@@ -180,7 +180,7 @@ Foam::mpsSettings::mpsSettings(const Time& runTime)
             schemes,
             {
                 "sourceTerm", "laplacian", "gradient", "freeSurface",
-                "stabilisation", "collision", "mixedBlending",
+                "surfacePressure", "stabilisation", "collision", "mixedBlending",
                 "neighbourCountThreshold", "distributionThreshold"
             }
         );
@@ -201,6 +201,10 @@ Foam::mpsSettings::mpsSettings(const Time& runTime)
     names.freeSurface = schemeName<mps::FreeSurfaceScheme>
     (
         schemes, "freeSurface", names.freeSurface
+    );
+    names.surfacePressure = schemeName<mps::SurfacePressure>
+    (
+        schemes, "surfacePressure", names.surfacePressure
     );
     // `collision yes|no` is the older switch: still read, as stabilisation
     // collision | none; giving both would leave one of them ignored

@@ -43,6 +43,7 @@ Description
         laplacian        standard;      // standard | HL
         gradient         standard;      // standard | CMPS | corrected
         freeSurface      numberDensity; // numberDensity | neighbourCount | distribution | mixed
+        surfacePressure  zero;          // zero | hydrostatic: rho g l0/2 under a face-up surface
         stabilisation    collision;     // collision | dynamic | none
                                         //   (older: collision yes|no = collision|none)
         mixedBlending    0.01;          // gamma of the number-density part of mixed

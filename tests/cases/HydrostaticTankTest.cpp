@@ -6,6 +6,11 @@
 // the floor pressure is theirs less rho g l0/2; the exact pressure of every
 // particle is rho g (h - z) at its own centre, h = 0.2 m the still-water depth.
 // The same bounds hold with each stabilisation (schemes.stabilisation).
+// With the corrected gradient (exact for a linear field) the mean deviation,
+// the bias, is set by the surface condition: p = 0 on surface particles, whose
+// centres lie l0/2 below the water surface, settles at rho g (h - l0/2 - z),
+// -l0/(2h) = -2.5 % of rho g h; surfacePressure hydrostatic gives them
+// rho g l0/2 and must take at least half of that bias out.
 #include "mps/Simulation.hpp"
 #include "mps/scene/Lattice.hpp"
 #include "support/RunCase.hpp"
@@ -16,11 +21,17 @@
 
 namespace {
 
-void tankAtRestStaysHydrostatic(const std::string& stabilisation) {
+struct AtRest {
+    double floorError = 1.0; // mean floor pressure / rho g h - 1
+    double rms;        // RMS of p - rho g (h - z) over the fluid particles / rho g h
+    double bias;       // their mean / rho g h
+};
+
+AtRest tankAtRest(const mps::SchemeSettings& schemes, const std::string& name) {
     const double l0 = 0.01, width = 0.2, depth = 0.2, height = 0.3;
     mps::Parameters parameters;
     parameters.spacing = l0;
-    parameters.schemes.stabilisation = stabilisation;
+    parameters.schemes = schemes;
     parameters.timeStep.maxDeltaT = 2e-3;
     const mps::Box water{mps::Vector(0.0, 0.0), mps::Vector(width, depth)};
     mps::Simulation simulation(parameters, mps::rectangularTank(l0, width, height, water));
@@ -34,9 +45,12 @@ void tankAtRestStaysHydrostatic(const std::string& stabilisation) {
         if (particles.kind[i] == mps::ParticleKind::wall && particles.position[i][1] < 0.0 &&
             particles.position[i][0] > 0.25 * width && particles.position[i][0] < 0.75 * width)
             bottom.push_back(i);
-    ASSERT_FALSE(bottom.empty());
+    if (bottom.empty()) {
+        ADD_FAILURE() << "no bottom wall particles";
+        return {};
+    }
 
-    double bottomSum = 0.0, deviation2 = 0.0;
+    double bottomSum = 0.0, deviation2 = 0.0, deviationSum = 0.0;
     long samples = 0, deviationSamples = 0;
     const auto summary = mps::test::runUntil(simulation, 2.0, [&](const mps::Simulation& s) {
         if (s.time() < 1.5) return;
@@ -49,22 +63,34 @@ void tankAtRestStaysHydrostatic(const std::string& stabilisation) {
             if (mps::isFluid(p.kind[i])) {
                 const double exact = rho * g * (depth - p.position[i][1]);
                 deviation2 += std::pow(p.pressure[i] - exact, 2);
+                deviationSum += p.pressure[i] - exact;
                 ++deviationSamples;
             }
     });
-    mps::test::print(("hydrostatic, stabilisation " + stabilisation).c_str(), simulation, summary);
+    mps::test::print(("hydrostatic, " + name).c_str(), simulation, summary);
 
     for (std::size_t i = 0; i < particles.size(); ++i) {
         if (!mps::isFluid(particles.kind[i])) continue;
         const auto& x = particles.position[i];
-        ASSERT_TRUE(x[0] > 0.0 && x[0] < width && x[1] > 0.0) << "particle id " << particles.id[i] << " left the tank";
+        if (!(x[0] > 0.0 && x[0] < width && x[1] > 0.0)) {
+            ADD_FAILURE() << "particle id " << particles.id[i] << " left the tank";
+            return {};
+        }
     }
     const double bottomMean = bottomSum / samples - rho * g * 0.5 * l0;
-    const double rms = std::sqrt(deviation2 / deviationSamples);
-    std::printf("[hydrostatic, stabilisation %s] floor pressure %.1f Pa vs rho g h %.1f Pa: error %+.2f %%; "
-                "RMS deviation from rho g (h - z) %.1f Pa = %.2f %% of rho g h\n",
-                stabilisation.c_str(), bottomMean, rhoGH, 100.0 * (bottomMean / rhoGH - 1.0), rms, 100.0 * rms / rhoGH);
-    EXPECT_NEAR(bottomMean / rhoGH, 1.0, 0.05);
+    const AtRest result{bottomMean / rhoGH - 1.0, std::sqrt(deviation2 / deviationSamples) / rhoGH,
+                        deviationSum / deviationSamples / rhoGH};
+    std::printf("[hydrostatic, %s] floor pressure %.1f Pa vs rho g h %.1f Pa: error %+.2f %%; "
+                "deviation from rho g (h - z): RMS %.2f %%, mean %+.2f %% of rho g h\n",
+                name.c_str(), bottomMean, rhoGH, 100.0 * result.floorError, 100.0 * result.rms,
+                100.0 * result.bias);
+    return result;
+}
+
+void tankAtRestStaysHydrostatic(const std::string& stabilisation) {
+    mps::SchemeSettings schemes;
+    schemes.stabilisation = stabilisation;
+    EXPECT_NEAR(tankAtRest(schemes, "stabilisation " + stabilisation).floorError, 0.0, 0.05);
 }
 
 } // namespace
@@ -73,4 +99,17 @@ TEST(HydrostaticTank, BottomPressureWithinFivePercentOfRhoGH) { tankAtRestStaysH
 
 TEST(HydrostaticTank, WithDynamicStabilisationBottomPressureWithinFivePercentOfRhoGH) {
     tankAtRestStaysHydrostatic("dynamic");
+}
+
+TEST(HydrostaticTank, HydrostaticSurfacePressureTakesOutTheCorrectedGradientsSurfaceBias) {
+    mps::SchemeSettings schemes;
+    schemes.gradient = "corrected";
+    const AtRest zero = tankAtRest(schemes, "corrected, surfacePressure zero");
+    schemes.surfacePressure = "hydrostatic";
+    const AtRest hydrostatic = tankAtRest(schemes, "corrected, surfacePressure hydrostatic");
+    const double l0OverTwoH = 0.01 / (2 * 0.2);
+    EXPECT_LT(zero.bias, -0.5 * l0OverTwoH);
+    EXPECT_LT(std::abs(hydrostatic.bias), 0.5 * l0OverTwoH);
+    EXPECT_LT(hydrostatic.rms, zero.rms);
+    EXPECT_NEAR(hydrostatic.floorError, 0.0, 0.05);
 }

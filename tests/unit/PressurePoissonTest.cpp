@@ -241,3 +241,23 @@ TEST(PressurePoisson, PreconditionerByNameListsTheValidOnes) {
         EXPECT_STREQ(e.what(), "unknown preconditioner 'multigrid'; valid: (BoomerAMG diagonal incompleteCholesky)");
     }
 }
+
+// A known surface pressure enters the equation as a Dirichlet value: with no
+// source the exact solution is that value everywhere (a constant field has
+// zero Laplacian), so every interior particle must come out at it.
+TEST(PressurePoisson, UniformSurfacePressureWithoutSourceIsUniformInside) {
+    CompressedBlock block(8);
+    ASSERT_GT(block.surfaceCount, 0u);
+    const double surfaceValue = 250.0;
+    std::vector<double> surfacePressure(block.particles.size(), 0.0), source(block.particles.size(), 0.0);
+    for (std::size_t i = 0; i < block.particles.size(); ++i)
+        if (block.surface[i]) surfacePressure[i] = surfaceValue;
+    mps::PressureSolverSettings settings;
+    settings.tolerance = 1e-10;
+    const auto report = mps::PressurePoisson(settings).solve(block.particles, block.neighbours,
+                                                             mps::StandardLaplacian(block.lap), source,
+                                                             block.surface, surfacePressure);
+    ASSERT_TRUE(report.converged);
+    for (std::size_t i = 0; i < block.particles.size(); ++i)
+        EXPECT_NEAR(block.particles.pressure[i], surfaceValue, 1e-6 * surfaceValue) << "particle " << i;
+}

@@ -13,6 +13,7 @@
 #include "mps/schemes/laplacian/StandardLaplacian.hpp"
 #include "mps/schemes/source/HigherOrderSource.hpp"
 #include "mps/schemes/source/MixedSource.hpp"
+#include "mps/schemes/surfacePressure/SurfacePressureConditions.hpp"
 #include "support/LatticeFixture.hpp"
 
 #include <cmath>
@@ -69,6 +70,8 @@ TEST(SchemeRegistry, AWrongNameListsTheValidOnes) {
     const std::string surface = unknownNameMessage<mps::FreeSurfaceScheme>();
     EXPECT_NE(surface.find("valid: (distribution mixed neighbourCount numberDensity)"), std::string::npos)
         << surface;
+    const std::string surfacePressure = unknownNameMessage<mps::SurfacePressure>();
+    EXPECT_NE(surfacePressure.find("valid: (hydrostatic zero)"), std::string::npos) << surfacePressure;
 }
 
 // --- Laplacians ---------------------------------------------------------------
@@ -250,8 +253,68 @@ TEST(FreeSurfaceCriteria, EachFlagsTheEdgesOfABlockAndNotItsInterior) {
         mps::Registry<mps::FreeSurfaceScheme>::instance().create(name, context)->detect(state, flags);
         for (std::size_t i = 0; i < b.particles.size(); ++i) {
             const double edge = std::max(std::abs(b.particles.position[i][0]), std::abs(b.particles.position[i][1]));
-            if (edge > 5.5 * l0) EXPECT_TRUE(flags[i]) << name << ": outer row particle " << i;
-            if (edge < 3.5 * l0) EXPECT_FALSE(flags[i]) << name << ": interior particle " << i;
+            if (edge > 5.5 * l0) {
+                EXPECT_TRUE(flags[i]) << name << ": outer row particle " << i;
+            }
+            if (edge < 3.5 * l0) {
+                EXPECT_FALSE(flags[i]) << name << ": interior particle " << i;
+            }
         }
     }
+}
+
+// --- surface pressure -----------------------------------------------------------
+
+// On a lattice block the top row's outward normal is +y at its middle, so
+// `hydrostatic` gives it rho g l0/2, the water's weight over the half spacing
+// between its centre and the surface; the middle of a side (normal
+// horizontal) and of the bottom (normal down) keep 0, as does every particle
+// off the surface; `zero` gives 0 everywhere.
+TEST(SurfacePressure, HydrostaticGivesHalfASpacingOfWaterUnderAFaceUpSurfaceOnly) {
+    const mps::Parameters p = parameters();
+    const mps::Kernel k = mps::Kernel::forSquareLattice(l0, 2.1);
+    Block b = block(l0, 6, 0.0, k.radius);
+    mps::numberDensity(b.particles.position, b.neighbours, k.radius, b.particles.numberDensity);
+    const mps::StepState state{b.particles, b.neighbours, 1e-3, p.density};
+    const mps::SchemeContext context{p, k, mps::Kernel::forSquareLattice(l0, 4.0)};
+    std::vector<char> surface;
+    mps::NumberDensitySurface(k.n0, p.surfaceThreshold).detect(state, surface);
+    auto at = [&](double x, double y) {
+        for (std::size_t i = 0; i < b.particles.size(); ++i)
+            if ((b.particles.position[i] - mps::Vector(x, y)).norm() < 1e-3 * l0) return i;
+        ADD_FAILURE() << "no particle at (" << x << ", " << y << ")";
+        return std::size_t(0);
+    };
+    const std::size_t top = at(0.0, 6 * l0), side = at(6 * l0, 0.0), bottom = at(0.0, -6 * l0);
+    ASSERT_TRUE(surface[top] && surface[side] && surface[bottom]);
+
+    std::vector<double> value;
+    mps::Registry<mps::SurfacePressure>::instance().create("hydrostatic", context)->compute(state, surface, value);
+    const double halfSpacingOfWater = p.density * -p.gravity[1] * 0.5 * l0;
+    EXPECT_NEAR(value[top], halfSpacingOfWater, 1e-9 * halfSpacingOfWater);
+    EXPECT_NEAR(value[side], 0.0, 1e-9 * halfSpacingOfWater);
+    EXPECT_EQ(value[bottom], 0.0);
+    for (std::size_t i = 0; i < b.particles.size(); ++i) {
+        if (!surface[i]) {
+            EXPECT_EQ(value[i], 0.0) << "interior particle " << i;
+        }
+        EXPECT_GE(value[i], 0.0);
+        EXPECT_LE(value[i], halfSpacingOfWater * (1.0 + 1e-12));
+    }
+
+    mps::Registry<mps::SurfacePressure>::instance().create("zero", context)->compute(state, surface, value);
+    for (double v : value) EXPECT_EQ(v, 0.0);
+}
+
+TEST(SurfacePressure, ALoneParticleHasNoNormalAndKeepsZero) {
+    const mps::Parameters p = parameters();
+    const mps::Kernel k = mps::Kernel::forSquareLattice(l0, 2.1);
+    mps::Particles lone;
+    lone.add(mps::Vector(0.0, 0.0), mps::ParticleKind::fluid);
+    mps::NeighbourList neighbours;
+    neighbours.build(lone.position, k.radius);
+    const mps::StepState state{lone, neighbours, 1e-3, p.density};
+    std::vector<double> value;
+    mps::HydrostaticSurfacePressure(p.gravity, l0, k.radius).compute(state, {1}, value);
+    EXPECT_EQ(value[0], 0.0);
 }

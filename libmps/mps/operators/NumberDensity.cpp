@@ -16,4 +16,14 @@ void numberDensity(const std::vector<Vector>& positions, const NeighbourList& ne
     }
 }
 
+Vector neighbourMoment(const std::vector<Vector>& positions, const NeighbourList& neighbours,
+                       std::size_t i, double radius) {
+    Vector sum = Vector::Zero();
+    for (std::size_t k = neighbours.begin(i); k < neighbours.end(i); ++k) {
+        const Vector rij = positions[neighbours[k]] - positions[i];
+        sum += rij * weight(rij.norm(), radius);
+    }
+    return sum;
+}
+
 } // namespace mps

@@ -51,13 +51,16 @@ Eigen::VectorXd PressurePoisson::solveWith(const Eigen::VectorXd& rhs, const Eig
 }
 
 int PressurePoisson::assemble(const Particles& particles, const NeighbourList& neighbours,
-                              const LaplacianScheme& laplacian, const std::vector<char>& surface) {
+                              const LaplacianScheme& laplacian, const std::vector<char>& surface,
+                              const std::vector<double>& surfacePressure) {
     const std::size_t n = particles.size();
     const auto& x = particles.position;
     row_.assign(n, -1);
     int unknowns = 0;
     for (std::size_t i = 0; i < n; ++i)
         if (carriesPressure(particles.kind[i]) && !surface[i]) row_[i] = unknowns++;
+
+    known_.assign(unknowns, 0.0);
 
     // Rows follow the particle order and neighbours are sorted, so the
     // columns of a row come out ascending with the diagonal slotted in.
@@ -83,6 +86,8 @@ int PressurePoisson::assemble(const Particles& particles, const NeighbourList& n
             if (row_[j] >= 0) {
                 inner[nnz] = row_[j];
                 value[nnz++] = -a;
+            } else if (!surfacePressure.empty()) {
+                known_[r] += a * surfacePressure[j];
             }
         }
         if (diagonalSlot < 0) diagonalSlot = nnz++;
@@ -103,21 +108,23 @@ int PressurePoisson::assemble(const Particles& particles, const NeighbourList& n
 PressureSolverReport PressurePoisson::solve(Particles& particles, const NeighbourList& neighbours,
                                             const LaplacianScheme& laplacian,
                                             const std::vector<double>& source,
-                                            const std::vector<char>& surface) {
+                                            const std::vector<char>& surface,
+                                            const std::vector<double>& surfacePressure) {
     using clock = std::chrono::steady_clock;
     const auto start = clock::now();
     PressureSolverReport report;
-    report.unknowns = assemble(particles, neighbours, laplacian, surface);
+    const std::size_t n = particles.size();
+    auto surfaceValue = [&](std::size_t i) { return surfacePressure.empty() ? 0.0 : surfacePressure[i]; };
+    report.unknowns = assemble(particles, neighbours, laplacian, surface, surfacePressure);
     if (report.unknowns == 0) {
-        std::fill(particles.pressure.begin(), particles.pressure.end(), 0.0);
+        for (std::size_t i = 0; i < n; ++i) particles.pressure[i] = surfaceValue(i);
         return report;
     }
-    const std::size_t n = particles.size();
     Eigen::VectorXd rhs(report.unknowns), guess(report.unknowns);
     for (std::size_t i = 0; i < n; ++i) {
         const int r = row_[i];
         if (r < 0) continue;
-        rhs[r] = source[i];
+        rhs[r] = source[i] + known_[r];
         // Warm start: the pressure changes little from one step to the next
         guess[r] = particles.pressure[i];
     }
@@ -147,7 +154,7 @@ PressureSolverReport PressurePoisson::solve(Particles& particles, const Neighbou
         throw Error(message.str());
     }
     for (std::size_t i = 0; i < n; ++i)
-        particles.pressure[i] = row_[i] >= 0 ? std::max(0.0, solution[row_[i]]) : 0.0;
+        particles.pressure[i] = row_[i] >= 0 ? std::max(0.0, solution[row_[i]]) : surfaceValue(i);
     report.solveSeconds = std::chrono::duration<double>(clock::now() - assembled).count();
     return report;
 }

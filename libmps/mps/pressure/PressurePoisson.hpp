@@ -49,18 +49,22 @@ public:
     explicit PressurePoisson(PressureSolverSettings settings = {}) : settings_(settings) {}
 
     // Solve for particles.pressure (warm-started from it) given the source
-    // b per particle; surface particles get p = 0.
+    // b per particle; surface particles get surfacePressure (per particle;
+    // empty: p = 0), which enters their neighbours' rows as a known value.
     PressureSolverReport solve(Particles& particles, const NeighbourList& neighbours,
                                const LaplacianScheme& laplacian, const std::vector<double>& source,
-                               const std::vector<char>& surface);
+                               const std::vector<char>& surface,
+                               const std::vector<double>& surfacePressure = {});
 
     const PressureSolverSettings& settings() const { return settings_; }
 
 private:
     // Assemble -lap over the unknown rows straight into CSR from the sorted
-    // neighbour list; returns the number of unknowns
+    // neighbour list, and the surface neighbours' known part of each row
+    // (sum_j a_ij p_j) into known_; returns the number of unknowns
     int assemble(const Particles& particles, const NeighbourList& neighbours,
-                 const LaplacianScheme& laplacian, const std::vector<char>& surface);
+                 const LaplacianScheme& laplacian, const std::vector<char>& surface,
+                 const std::vector<double>& surfacePressure);
 
     template <class Preconditioner>
     Eigen::VectorXd solveWith(const Eigen::VectorXd& rhs, const Eigen::VectorXd& guess,
@@ -71,6 +75,7 @@ private:
 
     std::vector<int> row_;          // particle -> equation row, or -1
     Matrix matrix_;                 // -lap, assembled row by row in CSR
+    std::vector<double> known_;     // per row: sum over surface neighbours of a_ij p_j
     std::unique_ptr<BoomerAmg> multigrid_; // made on first use of boomerAMG
 };
 

@@ -4,7 +4,8 @@
 //   SourceTerm         the right-hand side of the pressure equation
 //   LaplacianScheme    the pair coefficients of <lap phi> (pressure, viscosity)
 //   GradientScheme     the pressure gradient that corrects the velocities
-//   FreeSurfaceScheme  which particles take the surface condition p = 0
+//   FreeSurfaceScheme  which particles take the surface condition
+//   SurfacePressure    the pressure those particles are given
 #include "mps/core/Particles.hpp"
 #include "mps/neighbours/NeighbourList.hpp"
 #include "mps/operators/Kernel.hpp"
@@ -71,6 +72,15 @@ public:
     virtual ~FreeSurfaceScheme() = default;
     // flags[i] = 1 for surface particles (only particles carrying pressure); returns their count
     virtual std::size_t detect(const StepState& state, std::vector<char>& flags) const = 0;
+};
+
+class SurfacePressure {
+public:
+    static constexpr const char* category = "surfacePressure";
+    virtual ~SurfacePressure() = default;
+    // value[i] for every particle with surface[i] set, 0 elsewhere [Pa]
+    virtual void compute(const StepState& state, const std::vector<char>& surface,
+                         std::vector<double>& value) const = 0;
 };
 
 // Visit every neighbour j of particle i that carries pressure and lies within

@@ -1,7 +1,7 @@
 #include "mps/schemes/freeSurface/FreeSurfaceCriteria.hpp"
 
 #include "mps/Parameters.hpp"
-#include "mps/operators/Weight.hpp"
+#include "mps/operators/NumberDensity.hpp"
 
 #include <cmath>
 
@@ -47,13 +47,7 @@ std::size_t NeighbourCountSurface::detect(const StepState& state, std::vector<ch
 }
 
 double DistributionSurface::offset(const StepState& state, std::size_t i) const {
-    const Particles& p = state.particles;
-    Vector sum = Vector::Zero();
-    for (std::size_t k = state.neighbours.begin(i); k < state.neighbours.end(i); ++k) {
-        const Vector rij = p.position[state.neighbours[k]] - p.position[i];
-        sum += rij * weight(rij.norm(), kernel_.radius);
-    }
-    return sum.norm() / kernel_.n0;
+    return neighbourMoment(state.particles.position, state.neighbours, i, kernel_.radius).norm() / kernel_.n0;
 }
 
 std::size_t DistributionSurface::detect(const StepState& state, std::vector<char>& flags) const {
