@@ -88,18 +88,21 @@ void stopWithLastGoodState
         << " startFrom latestTime." << exit(FatalError);
 }
 
-// Fluid particles that left through a wall (error) or over an open
-// boundary (counted, kept); a wall is passed when a particle is more than
-// half a spacing beyond it.
+// Fluid particles that left through a wall (error), that are over an open
+// boundary (counted, kept: they may fall back in) or that went over a side
+// wall beyond it (flagged in leftDomain, to be removed); a wall is passed
+// when a particle is more than half a spacing beyond it.
 string findEscapes
 (
     const mps::Particles& particles,
     const mpsScene& scene,
     const scalar spacing,
-    label& aboveOpen
+    label& aboveOpen,
+    std::vector<char>& leftDomain
 )
 {
     aboveOpen = 0;
+    leftDomain.assign(particles.size(), 0);
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
         if (!mps::isFluid(particles.kind[i])) continue;
@@ -108,6 +111,7 @@ string findEscapes
         {
             case mpsScene::location::inside: break;
             case mpsScene::location::aboveOpenBoundary: ++aboveOpen; break;
+            case mpsScene::location::leftDomain: leftDomain[i] = 1; break;
             case mpsScene::location::throughWall:
             {
                 OStringStream os;
@@ -122,8 +126,9 @@ string findEscapes
 }
 
 // Cheap per-step test: a fluid particle beyond the mesh's bounding box
-// sideways or below (further than half a spacing) has left through a wall.
-bool outsideBoundsBelowTop
+// sideways or below (further than half a spacing) has left through a wall
+// or, sideways, over one beyond the open boundary: findEscapes tells which.
+bool besideOrBelowBounds
 (
     const mps::Particles& particles,
     const boundBox& bounds,
@@ -206,6 +211,7 @@ int main(int argc, char *argv[])
     const scalar maxCo = settings.parameters().timeStep.maxCourant;
     bool courantWarned = false;
     mps::Particles lastGood;
+    label removedFluid = 0;
 
     Info<< "\nStarting time loop\n" << endl;
     while (runTime.run())
@@ -283,11 +289,14 @@ int main(int argc, char *argv[])
         if
         (
             runTime.writeTime()
-         || outsideBoundsBelowTop(particles, mesh.bounds(), settings.spacing())
+         || besideOrBelowBounds(particles, mesh.bounds(), settings.spacing())
         )
         {
-            const string escape =
-                findEscapes(particles, scene, settings.spacing(), aboveOpen);
+            std::vector<char> leftDomain;
+            const string escape = findEscapes
+            (
+                particles, scene, settings.spacing(), aboveOpen, leftDomain
+            );
             if (!escape.empty())
             {
                 stopWithLastGoodState
@@ -296,6 +305,14 @@ int main(int argc, char *argv[])
                     lastGoodIndex, cloud, midPlaneZ, escape
                 );
             }
+            const label removed = simulation.removeFluidParticles(leftDomain);
+            if (removed > 0)
+            {
+                removedFluid += removed;
+                Info<< "MPS: removed " << removed << " fluid particles that"
+                    << " left the domain over a side wall beyond the open"
+                    << " boundary (" << removedFluid << " in all)" << endl;
+            }
         }
         if (runTime.writeTime())
         {
@@ -303,7 +320,8 @@ int main(int argc, char *argv[])
             Info<< "Writing cloud " << settings.cloudName() << ": "
                 << particles.size() << " particles, " << aboveOpen
                 << " fluid particles above the open boundary (kept), "
-                << cloud.nOutside() << " outside the mesh in all" << endl;
+                << cloud.nOutside() << " outside the mesh in all, "
+                << removedFluid << " fluid particles removed so far" << endl;
         }
         runTime.write();
 

@@ -52,6 +52,25 @@ void Simulation::setBoundaryMotion(int boundary, BoundaryMotion motion) {
             initialPosition_[i] = particles_.position[i] - motions_[boundary](time_);
 }
 
+std::size_t Simulation::removeFluidParticles(const std::vector<char>& drop) {
+    if (drop.size() != particles_.size()) throw Error("removeFluidParticles: one flag per particle expected");
+    std::vector<std::size_t> kept;
+    kept.reserve(particles_.size());
+    for (std::size_t i = 0; i < particles_.size(); ++i)
+        if (!drop[i] || !isFluid(particles_.kind[i])) kept.push_back(i);
+    const std::size_t removed = particles_.size() - kept.size();
+    if (removed == 0) return 0;
+    if (removed == particles_.count(ParticleKind::fluid))
+        throw Error("removeFluidParticles: that would leave no fluid particles");
+    particles_.permute(kept);
+    std::vector<Vector> initial;
+    initial.reserve(kept.size());
+    for (std::size_t i : kept) initial.push_back(initialPosition_[i]);
+    initialPosition_.swap(initial);
+    neighbours_.build(particles_.position, std::max(numberDensityKernel_.radius, laplacianKernel_.radius));
+    return removed;
+}
+
 double Simulation::stableDeltaT() const {
     return mps::stableDeltaT(maxFluidSpeed(particles_), parameters_.spacing, parameters_.viscosity,
                              parameters_.timeStep);

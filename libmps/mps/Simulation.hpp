@@ -57,6 +57,10 @@ public:
     // Wall particles with boundary index b follow `motion` from their initial positions.
     void setBoundaryMotion(int boundary, BoundaryMotion motion);
 
+    // Take out the fluid particles with drop[i] set (a splash that left the
+    // domain); the others keep their order and ids. Returns how many went.
+    std::size_t removeFluidParticles(const std::vector<char>& drop);
+
     const Particles& particles() const { return particles_; }
     Particles& particles() { return particles_; }
     const Parameters& parameters() const { return parameters_; }

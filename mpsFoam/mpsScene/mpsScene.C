@@ -301,8 +301,26 @@ Foam::mpsScene::location Foam::mpsScene::locate
 {
     if (mesh_.findCell(toPoint(x)) >= 0) return location::inside;
     const auto [d, s] = nearest(x);
-    if (s && s->wall && d > slack) return location::throughWall;
-    return s && s->wall ? location::inside : location::aboveOpenBoundary;
+    const bool beyondOpen = !s || !s->wall || nearestOpenDistance(x) < d + SMALL;
+    if (!beyondOpen)
+    {
+        return d > slack ? location::throughWall : location::inside;
+    }
+    const boundBox& bb = mesh_.bounds();
+    const bool beside =
+        x[0] < bb.min().x() - slack || x[0] > bb.max().x() + slack;
+    return beside ? location::leftDomain : location::aboveOpenBoundary;
+}
+
+
+Foam::scalar Foam::mpsScene::nearestOpenDistance(const mps::Vector& x) const
+{
+    scalar best = GREAT;
+    for (const segment& s : segments_)
+    {
+        if (!s.wall) best = min(best, segmentDistance(x, s.a, s.b));
+    }
+    return best;
 }
 
 

@@ -42,7 +42,15 @@ class mpsScene
 public:
 
     //- Where a particle is relative to the mesh
-    enum class location { inside, aboveOpenBoundary, throughWall };
+    //- Where a fluid particle is: in the mesh (or within the slack of a
+    //  wall); beyond an open patch over the mesh (it may fall back in);
+    //  beyond an open patch and beside the mesh's bounding box (it went over
+    //  a side wall and cannot come back: it has left the domain); behind a
+    //  wall (an error)
+    enum class location
+    {
+        inside, aboveOpenBoundary, leftDomain, throughWall
+    };
 
 private:
 
@@ -76,6 +84,9 @@ private:
         //- Nearest boundary segment and its distance to x
         std::pair<scalar, const segment*> nearest(const mps::Vector& x) const;
 
+        //- Distance from x to the nearest open (non-wall) segment
+        scalar nearestOpenDistance(const mps::Vector& x) const;
+
 public:
 
         mpsScene(const fvMesh& mesh, const mpsSettings& settings);
@@ -87,7 +98,10 @@ public:
         point toPoint(const mps::Vector& x) const { return point(x[0], x[1], zMid_); }
 
         //- Classify a particle position; slack [m] tolerates the gap
-        //  between the wall surface and the particles' collision distance
+        //  between the wall surface and the particles' collision distance.
+        //  Beyond a corner where a wall meets an open patch both are equally
+        //  near; the open patch wins there, since a particle that got
+        //  there came over the top of the wall, not through it
         location locate(const mps::Vector& x, scalar slack) const;
 
         //- Name of the nearest wall patch to x (for messages)

@@ -162,6 +162,32 @@ def test_mpsFoam_restart():
     check(0 < moved < 0.5, "particles moved on from the written state (max %.3f m)" % moved)
 
 
+def test_mpsFoam_splashOverASideWallIsRemoved():
+    """Water thrown over the top of the left wall leaves the domain: removed
+    and counted, not reported as passing through the wall; water above the
+    open top inside the tank's width is kept.  Gravity (-10, 20) m/s^2 throws
+    the coarse dam-break column up the left wall and over its top corner."""
+    case = prepared_case("mpsFoam_splash")
+    foam_dict(case, "constant/g", "value", "(-10 20 0)")
+    foam_dict(case, "system/controlDict", "endTime", "0.3")
+    result = run(["mpsFoam"], case, log="log.mpsFoam")
+    check("passed through wall" not in result.stdout, "no particle reported through a wall")
+    removed = [int(n) for n in re.findall(r"MPS: removed (\d+) fluid particles that left the domain",
+                                          result.stdout)]
+    check(sum(removed) > 0, "fluid particles removed over the side wall (%d)" % sum(removed))
+    kept = [int(n) for n in re.findall(r"(\d+) fluid particles above the open boundary \(kept\)",
+                                       result.stdout)]
+    check(max(kept) > 0, "particles above the open top kept (up to %d at a write)" % max(kept))
+    times = foamio.list_times(case, cloud="mpsCloud")
+    first = foamio.read_cloud(case, times[0], fields=("kind",))
+    last = foamio.read_cloud(case, times[-1], fields=("kind", "id"))
+    n0, n1 = (first["kind"] == 0).sum(), (last["kind"] == 0).sum()
+    check(times[-1] == "0.3" and n1 == n0 - sum(removed),
+          "the last cloud (t = %s) has %d fluid particles: %d less the %d removed" % (times[-1], n1, n0, sum(removed)))
+    check(len(set(last["id"])) == len(last["id"]), "ids stay unique")
+    check(((last["kind"] != 0).sum() == (first["kind"] != 0).sum()), "every wall and dummy particle kept")
+
+
 # --- Zhou et al. (1999) / Buchner (2002) dam break --------------------------------
 # The geometry of the experiment (column 1.2 x 0.6 m, tank 3.22 m), coarse
 # (20 mm), measured by validation/damBreak/zhou.py at the far-wall probe

@@ -70,3 +70,65 @@ TEST(Simulation, MovingWallFollowsThePrescribedDisplacement) {
     }
     EXPECT_GT(moving, 0u);
 }
+
+// A splash that leaves the domain is taken out: the other particles keep
+// their order and ids, a wall particle is never removed, the moving wall
+// still follows its motion (its reference positions move with the
+// particles), and the step goes on with the new count.
+TEST(Simulation, RemovedFluidParticlesAreGoneAndTheRestStepOn) {
+    mps::Simulation simulation(parameters(), smallTank(0));
+    const auto displacement = [](double t) { return mps::Vector(0.02 * std::sin(4.0 * t), 0.0); };
+    simulation.setBoundaryMotion(0, displacement);
+    std::vector<mps::Vector> startById(simulation.particles().size());
+    for (std::size_t i = 0; i < simulation.particles().size(); ++i)
+        startById[simulation.particles().id[i]] = simulation.particles().position[i];
+    for (int step = 0; step < 5; ++step) simulation.advance(2e-3);
+
+    const mps::Particles before = simulation.particles();
+    std::vector<char> drop(before.size(), 0);
+    std::size_t fluidDropped = 0, wallFlagged = 0;
+    for (std::size_t i = 0; i < before.size(); ++i) {
+        if (mps::isFluid(before.kind[i]) && before.position[i][1] > 0.08) {
+            drop[i] = 1;
+            ++fluidDropped;
+        } else if (!mps::isFluid(before.kind[i]) && wallFlagged == 0) {
+            drop[i] = 1;
+            ++wallFlagged;
+        }
+    }
+    ASSERT_GT(fluidDropped, 0u);
+    EXPECT_EQ(simulation.removeFluidParticles(drop), fluidDropped);
+
+    const mps::Particles& after = simulation.particles();
+    ASSERT_EQ(after.size(), before.size() - fluidDropped);
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < before.size(); ++i) {
+        if (drop[i] && mps::isFluid(before.kind[i])) continue;
+        EXPECT_EQ(after.id[k], before.id[i]);
+        EXPECT_EQ(after.position[k], before.position[i]);
+        ++k;
+    }
+
+    for (int step = 0; step < 5; ++step) simulation.advance(2e-3);
+    const mps::Vector d = displacement(simulation.time());
+    std::size_t moving = 0;
+    for (std::size_t i = 0; i < after.size(); ++i) {
+        if (after.boundary[i] != 0) continue;
+        ++moving;
+        EXPECT_NEAR((after.position[i] - startById[after.id[i]] - d).norm(), 0.0, 1e-15);
+    }
+    EXPECT_GT(moving, 0u);
+    for (std::size_t i = 0; i < after.size(); ++i)
+        if (mps::isFluid(after.kind[i])) {
+            EXPECT_TRUE(after.position[i].allFinite());
+        }
+}
+
+TEST(Simulation, RemovingEveryFluidParticleIsRefused) {
+    mps::Simulation simulation(parameters(), smallTank());
+    const auto& p = simulation.particles();
+    std::vector<char> drop(p.size(), 0);
+    for (std::size_t i = 0; i < p.size(); ++i) drop[i] = mps::isFluid(p.kind[i]);
+    EXPECT_THROW(simulation.removeFluidParticles(drop), mps::Error);
+    EXPECT_EQ(simulation.particles().size(), drop.size());
+}

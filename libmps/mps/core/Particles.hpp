@@ -33,7 +33,8 @@ public:
 
     std::size_t count(ParticleKind k) const;
 
-    // Reorder every array so that new index i holds old index order[i].
+    // Reorder every array so that new index i holds old index order[i]; an
+    // order that leaves indices out drops those particles.
     void permute(const std::vector<std::size_t>& order);
 };
 
