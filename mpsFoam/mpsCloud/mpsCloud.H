@@ -14,7 +14,9 @@ Description
     index, -1 for none). Particles are written in id order.
 
     Wall and dummy particles lie behind the walls, outside every cell, and a
-    splash may leave through the open top. Such a particle is stored against
+    splash may fly above the open top (mpsFoam keeps it while it is over the
+    mesh, and removes it once it is beside the mesh, over a side wall).
+    Such a particle is stored against
     its nearest cell with barycentric coordinates extrapolated from that
     cell's first tet, so its position is still exact in every file.
 
