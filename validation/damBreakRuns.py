@@ -54,13 +54,16 @@ TANK = 0.584             # m, tank width = height
 SPACINGS = tuple(round(TANK/n, 10) for n in (40, 56, 80, 112, 160, 320))
 END_TIME = study.DAM_END  # 0.55 s: the RMS window closes near 0.52 s
 
+_STANDARD = next(c for c in study.COMBOS if c[0] == "standard")
 _IMPROVED = next(c for c in study.COMBOS if c[0] == "HL-corrected")
 
 # key -> dict(key, label, solver, combo): combo is a study.COMBOS-style
-# (folder, label, scheme changes, laplacianRadius) or None for the defaults
+# (folder, label, scheme changes, laplacianRadius), written into the case
+# (so a tutorial's own default selection does not change what a method
+# means), or None for interFoam
 METHODS = [
     dict(key="mpsStandard", label="MPS standard", solver="mpsFoam",
-         combo=None),
+         combo=_STANDARD),
     dict(key="mpsImproved", label="MPS improved (HL + corrected)",
          solver="mpsFoam", combo=_IMPROVED),
     dict(key="vof", label="interFoam (VOF)", solver="interFoam", combo=None),

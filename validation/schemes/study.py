@@ -70,7 +70,8 @@ H = compare.H            # 0.292 m dam-break column height: pressure scale
 
 DEFAULT_SCHEMES = dict(sourceTerm="numberDensity", laplacian="standard",
                        gradient="standard", freeSurface="numberDensity",
-                       stabilisation="collision", mixedBlending=0.01)
+                       surfacePressure="zero", stabilisation="collision",
+                       mixedBlending=0.01)
 DEFAULT_LAPLACIAN_RADIUS = 4.0
 
 # (folder, label, changed scheme entries, laplacianRadius)
@@ -86,6 +87,14 @@ COMBOS = [
      {"sourceTerm": "mixed", "mixedBlending": 0.05}, 2.1),
     ("corrected-mixedSurface", "corrected+mixedSurface",
      {"gradient": "corrected", "freeSurface": "mixed"}, None),
+    # The surface particles given the half spacing of water above their
+    # centres (surfacePressure hydrostatic): the corrected gradient's bias at
+    # rest, -l0/(2h), is the surface condition's
+    ("corrected-hydrostaticSurface", "corrected+hydrostaticSurface",
+     {"gradient": "corrected", "surfacePressure": "hydrostatic"}, None),
+    ("HL-corrected-hydrostaticSurface", "HL+corrected+hydrostaticSurface",
+     {"laplacian": "HL", "gradient": "corrected",
+      "surfacePressure": "hydrostatic"}, None),
     # Dynamic stabilisation (Tsuruta et al. 2013) in place of the collision
     # model, and no stabilisation at all, to see what either adds
     ("noStabilisation", "no stabilisation", {"stabilisation": "none"}, None),
@@ -140,7 +149,9 @@ ZHOU_SPACING = 0.02
 # same late, low impact (a bias of -0.3 rho g H), which hides what the schemes
 # change; at 10 mm it is smaller and the level under the noise converges.
 ZHOU_FINE_SPACING = 0.01
-FINE_COMBOS = ("standard", "corrected", "HL-corrected")
+FINE_COMBOS = ("standard", "corrected", "HL-corrected",
+               "corrected-hydrostaticSurface",
+               "HL-corrected-hydrostaticSurface")
 FINE_SUFFIX = ".zhou10mm"
 
 
