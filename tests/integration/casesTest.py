@@ -141,6 +141,20 @@ def test_mpsFoam_hydrostaticTank():
     n0 = len(foamio.read_cloud(case, first)["positions"])
     n1 = len(foamio.read_cloud(case, last)["positions"])
     check(n0 == n1, "particle count conserved (%d)" % n1)
+    # The tutorial's schemes (gradient corrected, surfacePressure
+    # hydrostatic) measured 1.9-2.0 % over t = 5-10 s and 1.9 % over
+    # 1.5-2 s (HydrostaticTankTest); standard MPS 7-10 %: 3 % tells them apart.
+    deviation = []
+    for t in foamio.list_times(case, cloud="mpsCloud"):
+        if float(t) < 1.5:
+            continue
+        c = foamio.read_cloud(case, t, fields=("kind", "p"))
+        fluid = c["kind"] == 0
+        exact = rho_g_h * (1 - c["positions"][fluid, 1] / 0.2)
+        deviation.append(c["p"][fluid] - exact)
+    rms = np.sqrt(np.mean(np.concatenate(deviation)**2)) / rho_g_h
+    print("  particle pressure vs rho g (h - y), t >= 1.5 s: RMS %.2f %% of rho g h" % (100 * rms))
+    check(rms <= 0.03, "particle pressure RMS deviation %.2f %% <= 3 %% of rho g h" % (100 * rms))
 
 
 def test_mpsFoam_restart():
@@ -195,13 +209,14 @@ def test_mpsFoam_splashOverASideWallIsRemoved():
 # digitised to about +/-0.02-0.05 in both; its onset (first p* > 0.2) is at
 # tau = 2.51, its first peak 0.69 at 2.74, its mean over tau = 3.5-5.0 0.54.
 # Measured at 20 mm (2026-12-15): VOF onset 2.61, first peak 0.72, RMS
-# error 0.14 aligned / 0.18 absolute, mean 0.60; MPS onset 2.58, mean 0.45,
-# RMS 0.38 / 0.39 (standard MPS: noisy, bursts to 1.6 over the plateau).
-# At 10 mm VOF: onset 2.64, peak 0.70, RMS 0.21 / 0.25, mean 0.71: the
-# error does not fall with the mesh, so the bounds are the model's, not the
-# coarse mesh's.  MPS at 10 mm: RMS 0.30 / 0.36, mean 0.47, but onset 2.74:
-# the first p* > 0.2 of a noisy record; this 20 mm onset check would not
-# hold there.
+# error 0.14 aligned / 0.18 absolute, mean 0.60; MPS with the tutorial's
+# schemes (gradient corrected, surfacePressure hydrostatic) onset 2.53, mean
+# 0.52, RMS 0.36 / 0.37 (standard MPS: onset 2.58, mean 0.45, RMS 0.38 /
+# 0.39, noisy, bursts to 1.6 over the plateau).  At 10 mm VOF: onset 2.64,
+# peak 0.70, RMS 0.21 / 0.25, mean 0.71: the error does not fall with the
+# mesh, so the bounds are the model's, not the coarse mesh's.  MPS at
+# 10 mm: onset 2.59, RMS 0.31 / 0.32, mean 0.55 (standard: onset 2.74, the
+# first p* > 0.2 of a noisy record, RMS 0.30 / 0.36, mean 0.47).
 
 ZHOU_ONSET_TOL = 0.15   # tau: 0.05 digitisation + the VOF run's lag behind
                         # the record, 0.09 at 20 mm and 0.13 at 10 mm
@@ -266,8 +281,8 @@ def test_mpsFoam_damBreakZhou():
           "%.3f absolute, mean %.3f; CPU %.1f s" % (r["onset"], r["peak"], f["peak"], r["rms_aligned"],
                                                     r["rms_absolute"], r["plateau"], m["cpu"]))
     check_onset_and_plateau(r, b)
-    # Standard MPS: the level is right, the noise is not (issue 5); this
-    # bounds the noise where it was measured, for the improved schemes to beat.
+    # A bound on the noise, above standard MPS's 0.39 and the tutorial
+    # schemes' 0.37 (validation/schemes: 20 mm, run and replicate)
     check(r["rms_absolute"] <= 0.45, "RMS error %.3f <= 0.45 over Buchner's impact, no time shift"
           % r["rms_absolute"])
 
