@@ -198,6 +198,13 @@ int main(int argc, char *argv[])
     const mpsWallMotion wallMotion(settings.dict(), runTime);
     wallMotion.attach(simulation);
     const mps::Particles& particles = simulation.particles();
+    const mps::SchemeSettings& schemes = settings.parameters().schemes;
+    Info<< "Schemes: sourceTerm " << schemes.sourceTerm.c_str()
+        << ", laplacian " << schemes.laplacian.c_str()
+        << ", gradient " << schemes.gradient.c_str()
+        << ", freeSurface " << schemes.freeSurface.c_str()
+        << ", surfacePressure " << schemes.surfacePressure.c_str()
+        << ", stabilisation " << schemes.stabilisation.c_str() << endl;
     Info<< "Particles: " << particles.count(mps::ParticleKind::fluid)
         << " fluid, " << particles.count(mps::ParticleKind::wall) << " wall, "
         << particles.count(mps::ParticleKind::dummy) << " dummy; l0 = "
