@@ -48,6 +48,7 @@ sys.path.insert(0, os.path.join(VALIDATION, "damBreak"))
 
 import foamio            # noqa: E402
 import study             # noqa: E402  validation/schemes/study.py
+from compare import fmt  # noqa: E402,F401  (validation/damBreak/compare.py; the studies import it from here)
 import studyRunner       # noqa: E402
 
 TANK = 0.584             # m, tank width = height
@@ -69,15 +70,6 @@ METHODS = [
     dict(key="vof", label="interFoam (VOF)", solver="interFoam", combo=None),
 ]
 METHOD = {m["key"]: m for m in METHODS}
-
-
-def fmt(v, spec="%.3g"):
-    """A number for the studies' tables and CSVs; "n/a" when it is missing
-    (None, NaN, not a number)."""
-    try:
-        return spec % v if np.isfinite(v) else "n/a"
-    except TypeError:
-        return "n/a"
 
 
 def cells_for(dx):

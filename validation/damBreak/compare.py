@@ -252,7 +252,14 @@ def plot_pressure(path, mps, vof, buchner, peaks):
 # ----------------------------------------------------------------- report ---
 
 def fmt(v, spec="%.3g"):
-    return "n/a" if v is None or not np.isfinite(v) else spec % v
+    """A number for the studies' tables and CSVs; "n/a" when it is missing
+    (None, NaN, not a number).  The one such helper of the dam-break and
+    scheme studies (study.py, damBreakRuns.py and the studies built on them
+    import it)."""
+    try:
+        return spec % v if np.isfinite(v) else "n/a"
+    except TypeError:
+        return "n/a"
 
 
 def main(argv=None):

@@ -61,6 +61,7 @@ sys.path.insert(0, HERE)
 
 import foamio            # noqa: E402  validation/foamio.py
 import compare           # noqa: E402  validation/damBreak/compare.py
+from compare import fmt  # noqa: E402
 import interFoamFront    # noqa: E402
 
 G = compare.G
@@ -745,10 +746,6 @@ def plot_hydrostatic(path, labels, A):
 
 
 # ----------------------------------------------------------------- report ---
-
-def fmt(v, spec="%.3g"):
-    return "n/a" if v is None or not np.isfinite(v) else spec % v
-
 
 def write_csv(path, header, rows):
     with open(path, "w") as f:
