@@ -17,7 +17,7 @@ replicates' spread is the threshold a term's effect must pass.
 Measured per run (speedAccuracy/flume.py's measure_case): the largest
 wall peak over the 16 probes, raw and 1 ms averaged, in rho g H; the peak
 force on the probes; the wall arrival; the solver's CPU time.  When the
-speed-accuracy flume study has run (REFERENCE_RUN), also each variant's
+speed-accuracy flume study has run (flume.STUDY_RUN), also each variant's
 error against its reference, the finest interFoam run (4 mm): the RMS over
 the 16 probes of peak p - the reference's, as that study measures it, so a
 term that changes the answer is also seen to improve or spoil it.
@@ -41,7 +41,6 @@ from damBreakRuns import fmt  # noqa: E402
 from termRule import REL_MIN, matters  # noqa: E402
 
 DX = 0.01
-REFERENCE_RUN = os.path.join(VALIDATION, "speedAccuracy", "run", "flume")
 
 # (folder, solver, term, changes: {file: {entry: value}}, schemes)
 VARIANTS = [
@@ -125,27 +124,17 @@ def measure(run_dir):
     return rows
 
 
-def reference():
-    """The speed-accuracy flume study's reference run (flume.
-    against_reference: its finest complete interFoam run), or None."""
-    if not os.path.isdir(REFERENCE_RUN):
-        return None
-    return flume.against_reference(flume.collect(REFERENCE_RUN,
-                                                 ("interFoam",)))
-
-
 def profile_error(r, ref):
-    """RMS over the wall probes of peak p - the reference's, in rho g H."""
+    """flume.profile_error of a finished run, NaN without one or a reference."""
     if ref is None or r["status"] != "ok" or "profile" not in r:
         return np.nan
-    d = (r["profile"] - ref["peak"])/flume.RHO_G_H
-    return float(np.sqrt(np.mean(d**2)))
+    return flume.profile_error(r["profile"], ref["peak"])
 
 
 def report(run_dir):
     """Markdown lines: the flume's term table and what the defaults drop."""
     rows = measure(run_dir)
-    ref = reference()
+    ref = flume.reference()
     L = ["## The seed flume at %g mm" % (1e3*DX), ""]
     if "mps_base" not in rows or "vof_base" not in rows:
         return L + ["Not run (`Allrun -flume` runs it: %d runs, ~45 min of "
@@ -175,7 +164,7 @@ def report(run_dir):
               "RMS over the probes of peak p - the reference's (rho g H), "
               "the reference being interFoam at %g mm from %s (largest "
               "peak %.2f rho g H, force %.0f N/m)."
-              % (1e3*ref["dx"], os.path.relpath(REFERENCE_RUN, VALIDATION),
+              % (1e3*ref["dx"], os.path.relpath(flume.STUDY_RUN, VALIDATION),
                  float(np.max(ref["peak"]))/flume.RHO_G_H, ref["F_peak"])
               if ref is not None else
               "n/a (run validation/speedAccuracy/Allrun -flume for its "

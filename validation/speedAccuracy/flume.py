@@ -47,6 +47,9 @@ from damBreakRuns import study       # noqa: E402  schemes/study.py
 from studyRunner import pareto       # noqa: E402
 
 RHO_G_H = 1000*9.81*0.09
+# This study's runs (Allrun -flume); its finest interFoam run is the flume
+# reference of the other studies too (reference())
+STUDY_RUN = os.path.join(HERE, "run", "flume")
 END_TIME = 3.0          # s, the flume tutorials' endTime (the impact is over
                         # by 2.8 s)
 SOLVERS = ("mpsFoam", "interFoam")
@@ -219,14 +222,27 @@ def against_reference(rows):
         if not np.allclose(r["y"], ref["y"]):
             raise ValueError("%s: wall probes differ from the reference's"
                              % r["case"])
-        d = (r["peak"] - ref["peak"])/RHO_G_H
-        r["profile_rms"] = float(np.sqrt(np.mean(d**2)))
-        d_ma = (r["peak_ma"] - ref["peak_ma"])/RHO_G_H
-        r["profile_rms_ma"] = float(np.sqrt(np.mean(d_ma**2)))
+        r["profile_rms"] = profile_error(r["peak"], ref["peak"])
+        r["profile_rms_ma"] = profile_error(r["peak_ma"], ref["peak_ma"])
         r["max_peak_err"] = float(np.max(r["peak"])/np.max(ref["peak"]) - 1)
         r["force_err"] = float(r["F_peak"]/ref["F_peak"] - 1)
         r["arrival_err"] = float(r["arrival"] - ref["arrival"])
     return ref
+
+
+def profile_error(peak, ref_peak):
+    """RMS over the wall probes of a run's peak pressure minus the
+    reference's, in rho g H."""
+    d = (np.asarray(peak) - np.asarray(ref_peak))/RHO_G_H
+    return float(np.sqrt(np.mean(d**2)))
+
+
+def reference(run_dir=STUDY_RUN):
+    """The flume reference: the finest complete interFoam run of run_dir
+    (against_reference), or None when there is none."""
+    if not os.path.isdir(run_dir):
+        return None
+    return against_reference(collect(run_dir, ("interFoam",)))
 
 
 METRICS = (("profile_rms", "RMS over the 16 wall probes of peak p - "

@@ -81,7 +81,7 @@ FLUME_CLOSED = 1.0   # s: no water reaches the open top before (the crest
 # (0.82 d, just under the limit) is about the fastest paddle it makes:
 # at most 0.69 m/s against the default's 0.60 m/s
 HIGH_WAVES = (0.12, 0.107)
-FLUME_STUDY = os.path.join(VALIDATION, "speedAccuracy", "run", "flume")
+FLUME_STUDY = flume.STUDY_RUN
 FLUME_PROFILE_BOUND = 1.0   # rho g H: RMS over the wall probes of the peak
                             # pressure against the finest interFoam run,
                             # as large as the incident wave's own rho g H
