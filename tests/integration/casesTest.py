@@ -144,15 +144,10 @@ def test_mpsFoam_hydrostaticTank():
     # The tutorial's schemes (gradient corrected, surfacePressure
     # hydrostatic) measured 1.9-2.0 % over t = 5-10 s and 1.9 % over
     # 1.5-2 s (HydrostaticTankTest); standard MPS 7-10 %: 3 % tells them apart.
-    deviation = []
-    for t in foamio.list_times(case, cloud="mpsCloud"):
-        if float(t) < 1.5:
-            continue
-        c = foamio.read_cloud(case, t, fields=("kind", "p"))
-        fluid = c["kind"] == 0
-        exact = rho_g_h * (1 - c["positions"][fluid, 1] / 0.2)
-        deviation.append(c["p"][fluid] - exact)
-    rms = np.sqrt(np.mean(np.concatenate(deviation)**2)) / rho_g_h
+    # Measured as the scheme study's case A, over the clouds of t = 1.5-2 s
+    sys.path.insert(0, os.path.join(ROOT, "validation", "schemes"))
+    import study
+    rms = study.case_a(case, window=(1.5, 2.0), drift_times=(0.5, 2.0))["rms"] / 100
     print("  particle pressure vs rho g (h - y), t >= 1.5 s: RMS %.2f %% of rho g h" % (100 * rms))
     check(rms <= 0.03, "particle pressure RMS deviation %.2f %% <= 3 %% of rho g h" % (100 * rms))
 
