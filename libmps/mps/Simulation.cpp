@@ -37,7 +37,7 @@ Simulation::Simulation(Parameters parameters, Particles particles, double startT
     surfacePressure_ = Registry<SurfacePressure>::instance().create(names.surfacePressure, context);
     stabilisation_ = Registry<Stabilisation>::instance().create(names.stabilisation, context);
     initialPosition_ = particles_.position;
-    neighbours_.build(particles_.position, std::max(numberDensityKernel_.radius, laplacianKernel_.radius));
+    neighbours_.build(particles_.position, searchRadius());
     numberDensity(particles_.position, neighbours_, numberDensityKernel_.radius, particles_.numberDensity);
 }
 
@@ -67,7 +67,7 @@ std::size_t Simulation::removeFluidParticles(const std::vector<char>& drop) {
     initial.reserve(kept.size());
     for (std::size_t i : kept) initial.push_back(initialPosition_[i]);
     initialPosition_.swap(initial);
-    neighbours_.build(particles_.position, std::max(numberDensityKernel_.radius, laplacianKernel_.radius));
+    neighbours_.build(particles_.position, searchRadius());
     return removed;
 }
 
@@ -79,7 +79,6 @@ double Simulation::stableDeltaT() const {
 StepReport Simulation::advance(double deltaT) {
     if (!(deltaT > 0.0)) throw Error("advance: time step must be positive");
     Particles& p = particles_;
-    const double searchRadius = std::max(numberDensityKernel_.radius, laplacianKernel_.radius);
     StepReport report;
     report.deltaT = deltaT;
     using clock = std::chrono::steady_clock;
@@ -96,7 +95,7 @@ StepReport Simulation::advance(double deltaT) {
     //    step's provisional positions: since then particles moved only by the
     //    pressure correction, and w is continuous and zero at re, so a pair
     //    crossing the radius in between contributes nothing.
-    if (neighbours_.size() != p.size()) neighbours_.build(p.position, searchRadius); // particles replaced
+    if (neighbours_.size() != p.size()) neighbours_.build(p.position, searchRadius()); // particles replaced
     laplacian_->apply(p, neighbours_, viscous_);
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < p.size(); ++i) {
@@ -111,7 +110,7 @@ StepReport Simulation::advance(double deltaT) {
     // 2. One neighbour search at the provisional positions, read by every
     //    operator of the rest of the step; too-close pairs collide (if the
     //    stabilisation is `collision`).
-    neighbours_.build(p.position, searchRadius);
+    neighbours_.build(p.position, searchRadius());
     lap(t.neighbours);
     report.stabilisedPairs = stabilisation_->afterProvisionalMove(p, neighbours_, deltaT);
 

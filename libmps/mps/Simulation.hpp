@@ -18,6 +18,7 @@
 
 #include <memory>
 
+#include <algorithm>
 #include <functional>
 #include <vector>
 
@@ -70,6 +71,8 @@ public:
     double time() const { return time_; }
 
 private:
+    // The neighbour lists serve every operator: the larger of the two radii
+    double searchRadius() const { return std::max(numberDensityKernel_.radius, laplacianKernel_.radius); }
     void moveBoundaries(double time, double deltaT);
     void checkFinite(const char* stage) const;
 

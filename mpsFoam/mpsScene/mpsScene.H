@@ -41,7 +41,6 @@ class mpsScene
 {
 public:
 
-    //- Where a particle is relative to the mesh
     //- Where a fluid particle is: in the mesh (or within the slack of a
     //  wall); beyond an open patch over the mesh (it may fall back in);
     //  beyond an open patch and beside the mesh's bounding box (it went over

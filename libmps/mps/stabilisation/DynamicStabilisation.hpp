@@ -20,7 +20,8 @@
 // add energy). Uncapped, a pair at r << l0 gets du/U ~ (U dt / r) w / n0 >> 1:
 // in Zhou's dam break (validation/schemes, case C) that threw particles
 // through the wall and made the pressure equation fail (NaN) at the impact.
-// The cap is this project's safeguard, not part of the paper. dP_ij = dP_ji, so the pair terms of i and j are equal and opposite:
+// The cap is this project's safeguard, not part of the paper.
+// dP_ij = dP_ji, so the pair terms of i and j are equal and opposite:
 // the momentum of two fluid particles is conserved to round-off; against a
 // wall (which does not move) the fluid particle alone is pushed back, as the
 // pressure gradient does. A lattice at rest, separating pairs and pairs beyond
