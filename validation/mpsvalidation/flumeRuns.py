@@ -23,17 +23,12 @@ Cost: the solver's ExecutionTime (CPU) and ClockTime from its log: the
 runs share the machine N at a time, so CPU is what compares.
 """
 
-import glob
-import multiprocessing
 import os
-import re
-import shutil
-import subprocess
-import time
 
 import numpy as np
 
-from mpsvalidation import cases, figures, flumeCase, foamio, runner
+from mpsvalidation import cases, figures, flumeCase, foamio
+from mpsvalidation import tutorialSizes as ts
 from mpsvalidation.cases import ROOT
 from mpsvalidation.metrics import pareto
 from mpsvalidation.tables import fmt, write_csv
@@ -44,7 +39,8 @@ RHO_G_H = 1000*9.81*0.09
 STUDY_RUN = os.path.join(cases.study_dir("speedAccuracy"), "run", "flume")
 END_TIME = 3.0          # s, the flume tutorials' endTime (the impact is over
                         # by 2.8 s)
-SOLVERS = ("mpsFoam", "interFoam")
+SOLVERS = ts.SOLVERS
+TUTORIAL = "breakingWaveStep"
 LABEL = {"mpsFoam": "MPS standard", "interFoam": "interFoam (VOF)"}
 # Every wall of the flume (the 0.10 m step, its edge at 2.70 m, the 3.00 m
 # wall) lies on a 100 mm grid: these divide it.  12.5 mm leaves 2 particles
@@ -52,8 +48,6 @@ LABEL = {"mpsFoam": "MPS standard", "interFoam": "interFoam (VOF)"}
 # "too few particles" case); 4 mm is the finest that fits this machine's
 # budget (interFoam ~40 min of CPU).
 SIZES = (0.0125, 0.01, 0.00625, 0.005, 0.004)
-# Relative cost per solver at size h, for the run order: cells x steps
-COST_EXPONENT = 3.0
 # Error bounds for the cheapest-run table (profile RMS in rho g H).  The
 # stated one, 0.5, is what a designer could use; no run reaches it against
 # the 4 mm reference (the impact peak still grows with resolution: 2.69 at
@@ -61,88 +55,32 @@ COST_EXPONENT = 3.0
 # between the methods where both reach them.
 BOUNDS = (2.0, 1.5, 1.0, 0.5)
 PRIMARY_BOUND = 0.5
-RUN_LIMIT = 4*3600
 
 
-def mm(h):
-    return "%gmm" % round(1e3*h, 3)
+mm = ts.mm
 
 
 def case_dir(run, solver, h=None, folder=None):
     """RUN/<folder>/tutorials/<solver>/breakingWaveStep; folder defaults to
     <solver>_<mm>."""
-    return os.path.join(run, folder or "%s_%s" % (solver, mm(h)),
-                        "tutorials", solver, "breakingWaveStep")
+    return ts.case_dir(run, solver, TUTORIAL, h, folder)
 
 
 def setup(run, solver, h, folder=None):
-    """A clean copy of the project's tutorials in RUN/<folder>/; (case, env) with the size h set
-    through the tutorial's SPACING or CELLSIZE."""
-    case = case_dir(run, solver, h, folder)
-    top = os.path.dirname(os.path.dirname(case))
-    if os.path.exists(top):
-        shutil.rmtree(top)
-    os.makedirs(os.path.dirname(top), exist_ok=True)
-    shutil.copytree(os.path.join(ROOT, "tutorials"), top, symlinks=True)
-    subprocess.run(["./Allclean"], cwd=case, check=True,
-                   stdout=subprocess.DEVNULL)
-    env = {"SPACING" if solver == "mpsFoam" else "CELLSIZE": "%g" % h}
-    return case, env
+    """A clean copy of the project's tutorials in RUN/<folder>/; (case, env)
+    with the size h set through the tutorial's SPACING or CELLSIZE."""
+    return ts.setup(run, solver, TUTORIAL, h, folder)
 
 
-def _run_one(job):
-    case, env = job
-    return case, runner.run_case(case, env=env, limit=RUN_LIMIT)
-
-
-def run_pool(prepared, jobs):
-    """Run [(case, env), ...] `jobs` at a time, in the given order; in
-    processes, not threads: run_case's CPU time is its process's children."""
-    with multiprocessing.Pool(jobs, maxtasksperchild=1) as pool:
-        for _ in pool.imap_unordered(_run_one, prepared):
-            pass
+run_pool = ts.run_pool
 
 
 def run(run_dir, sizes, jobs=2):
     """sizes: {solver: [h, ...]}; runs the ones not finished in run_dir."""
-    os.makedirs(run_dir, exist_ok=True)
-    todo = []
-    for solver in SOLVERS:
-        for h in sizes.get(solver, ()):
-            if os.path.isfile(os.path.join(case_dir(run_dir, solver, h),
-                                           "log." + solver)):
-                print("  kept %s %s" % (solver, mm(h)), flush=True)
-                continue
-            todo.append((solver, h))
-    # costliest first so the long runs do not end alone
-    todo.sort(key=lambda s: -(1.5 if s[0] == "interFoam" else 1.0)
-              / s[1]**COST_EXPONENT)
-    with open(os.path.join(run_dir, "study.txt"), "a") as f:
-        f.write("%s started %s, %d at a time; %s\n%s\n"
-                % (", ".join("%s %s" % (s, mm(h)) for s, h in todo),
-                   time.strftime("%Y-%m-%d %H:%M:%S"), jobs,
-                   runner.machine_note(), runner.solver_note(ROOT)))
-    run_pool([setup(run_dir, s, h) for s, h in todo], jobs)
+    ts.run(run_dir, TUTORIAL, sizes, jobs)
 
 
 # ------------------------------------------------------------- measuring ---
-
-def _run_date(case, solver):
-    """'Date' and 'Time' of the solver's banner."""
-    log = os.path.join(case, "log." + solver)
-    date = clock = ""
-    with open(log, errors="replace") as f:
-        for line in f:
-            m = re.match(r"(Date|Time)\s+:\s+(.*)", line)
-            if m:
-                if m.group(1) == "Date":
-                    date = m.group(2).strip()
-                else:
-                    clock = m.group(2).strip()
-            if line.startswith("Time = "):
-                break
-    return ("%s %s" % (date, clock)).strip()
-
 
 def measure_case(case, solver, h=None):
     """dict(solver, dx, size, status ('ok', 'stopped', 'refused', 'not
@@ -157,7 +95,7 @@ def measure_case(case, solver, h=None):
     st = cases.run_status(case, solver)
     r["cpu"], r["clock"] = [np.nan if v is None else v
                             for v in (st["exec"], st["clock"])]
-    r["date"] = _run_date(case, solver)
+    r["date"] = ts.run_date(case, solver)
     r["message"] = st["message"]
     if solver == "mpsFoam":
         fluid, _, _, l0 = flumeCase.mps_particles(case)
@@ -186,13 +124,8 @@ def measure_case(case, solver, h=None):
 def collect(run_dir, solvers=SOLVERS):
     """measure_case for every RUN/<solver>_<mm>/ case of the given solvers,
     by solver and size."""
-    rows = []
-    for solver in solvers:
-        for top in glob.glob(os.path.join(run_dir, solver + "_*mm")):
-            h = float(os.path.basename(top).split("_")[1][:-2])/1e3
-            case = case_dir(run_dir, solver, h)
-            if os.path.isdir(case):
-                rows.append(measure_case(case, solver, h))
+    rows = [measure_case(case, solver, h)
+            for solver, h, case in ts.cases_in(run_dir, TUTORIAL, solvers)]
     rows.sort(key=lambda r: (SOLVERS.index(r["solver"]), -r["dx"]))
     return rows
 

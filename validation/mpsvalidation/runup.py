@@ -33,6 +33,7 @@ over the mesh).
     t, R = runup.vof_runup(CASE, par)
     runup.maximum(t, R)                   -> (R_max, t at R_max)
     runup.offshore_height(CASE, "mpsFoam" or "interFoam", par)  -> H [m]
+    runup.analyse(CASE, "mpsFoam" or "interFoam", par)  -> R_max, law, error, ...
 """
 
 import glob
@@ -41,8 +42,10 @@ import re
 
 import numpy as np
 
-from mpsvalidation import flumeCase, foamio, gauges, metrics
+from mpsvalidation import flumeCase, foamio, gauges, metrics, reference
 
+BOUND = 0.15       # run-up within 15 % of Synolakis (issue 17's figure)
+MASS_BOUND = 1e-3  # with the mass kept to 0.1 %
 FILM = 1e-3        # the thinnest film that counts as wet [m]
 GAP = 0.05         # the longest dry stretch the water's edge bridges [m]
 KEYS = ("depth", "beachSlope", "beachToe", "beachHeight", "waveHeight",
@@ -185,3 +188,31 @@ def offshore_height(case, solver, par, heights=None):
     if heights is None:
         heights = gauge_heights(case, solver, par)
     return heights[min(heights, key=lambda x: abs(x - par["gauge3"]))]
+
+
+def analyse(case, solver, par):
+    """One twin's run-up: dict(solver, t, R (the shoreline's height above
+    the still water in time), H (at the toe), gauges (gauge_heights),
+    R_max, t_max, law (Synolakis at that H/d: his non-breaking law or
+    breaking fit, reference.synolakis_runup), nominal (the same at the
+    nominal H/d), error (R_max/law - 1), mass (MPS: -particles lost /
+    particles; VOF: the water volume's change by the end), size, cpu)."""
+    t, R = (mps_runup if solver == "mpsFoam" else vof_runup)(case, par)
+    r_max, t_max = maximum(t, R)
+    heights = gauge_heights(case, solver, par)
+    H = offshore_height(case, solver, par, heights)
+    cot = par["beachSlope"]
+    law = reference.synolakis_runup(H / par["depth"], cot) * par["depth"]
+    nominal = reference.synolakis_runup(par["waveHeight"] / par["depth"], cot) * par["depth"]
+    if solver == "mpsFoam":
+        start, lost = mps_particles_lost(case)
+        mass = -lost / start if start else float("nan")
+        size = "%d fluid particles" % start if start else "n/a"
+    else:
+        tv, v = vof_water_volume(case)
+        mass = v[-1] / v[0] - 1.0
+        size = "%s cells" % (foamio.n_cells(case) or "n/a")
+    cpu, _ = foamio.log_info(case, solver)
+    return dict(solver=solver, t=t, R=R, H=H, gauges=heights, R_max=r_max, t_max=t_max,
+                law=law, nominal=nominal, error=r_max / law - 1.0, mass=mass, size=size,
+                cpu=cpu)

@@ -15,36 +15,12 @@ import os
 
 import numpy as np
 
-from mpsvalidation import figures, foamio, reference, runner, runup, tables
+from mpsvalidation import figures, reference, runner, runup, tables
 from mpsvalidation.studies import command_line
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.dirname(
     os.path.abspath(__file__)))))
-BOUND = 0.15        # run-up within 15 % of Synolakis (issue 17)
-MASS_BOUND = 1e-3   # mass kept to 0.1 %
-
-
-def analyse(case, solver, par):
-    """The row of one twin: H at the toe, R_max, its time, the law, mass."""
-    t, R = (runup.mps_runup if solver == "mpsFoam" else runup.vof_runup)(case, par)
-    r_max, t_max = runup.maximum(t, R)
-    heights = runup.gauge_heights(case, solver, par)
-    H = runup.offshore_height(case, solver, par, heights)
-    cot = par["beachSlope"]
-    law = reference.synolakis_runup(H / par["depth"], cot) * par["depth"]
-    nominal = reference.synolakis_runup(par["waveHeight"] / par["depth"], cot) * par["depth"]
-    if solver == "mpsFoam":
-        start, lost = runup.mps_particles_lost(case)
-        mass = -lost / start if start else float("nan")
-        size = "%d fluid particles" % start if start else "n/a"
-    else:
-        tv, v = runup.vof_water_volume(case)
-        mass = v[-1] / v[0] - 1.0
-        size = "%s cells" % (foamio.n_cells(case) or "n/a")
-    cpu, _ = foamio.log_info(case, solver)
-    return dict(solver=solver, t=t, R=R, H=H, gauges=heights, R_max=r_max, t_max=t_max,
-                law=law, nominal=nominal, error=r_max / law - 1.0, mass=mass, size=size,
-                cpu=cpu)
+BOUND, MASS_BOUND = runup.BOUND, runup.MASS_BOUND
 
 
 def figure(rows, par, path):
@@ -68,7 +44,7 @@ def figure(rows, par, path):
 def report(mps, vof, out):
     os.makedirs(out, exist_ok=True)
     par = runup.read_parameters(vof)
-    rows = [analyse(mps, "mpsFoam", par), analyse(vof, "interFoam", par)]
+    rows = [runup.analyse(mps, "mpsFoam", par), runup.analyse(vof, "interFoam", par)]
     breaking = par["waveHeight"] / par["depth"] > \
         reference.synolakis_laws()["nonbreaking"]["H_over_d_max"]
     which = "breaking-wave fit" if breaking else "non-breaking law"

@@ -2,7 +2,8 @@
 
     python3 -m mpsvalidation speedAccuracy run RUN [--coarse] [--budget MIN]
     python3 -m mpsvalidation speedAccuracy flume FLUME_RUN [--jobs N] [--mps MM ...] [--vof MM ...]
-    python3 -m mpsvalidation speedAccuracy report RUN --out DIR [--flume FLUME_RUN]
+    python3 -m mpsvalidation speedAccuracy runup RUNUP_RUN [--jobs N] [--mps MM ...] [--vof MM ...]
+    python3 -m mpsvalidation speedAccuracy report RUN --out DIR [--flume FLUME_RUN] [--runup RUNUP_RUN]
 
 run: the dam break (damBreakRuns) with each method at each
 spacing of LEVELS (--coarse: COARSE, 14.6 and 7.3 mm), one run at a time,
@@ -22,7 +23,9 @@ Pareto front marked; the cheapest run per method (by CPU time) under each
 error bound of BOUNDS and the ratios between methods; runs.csv
 with every number.  --flume FLUME_RUN: the flume runs of the flume action
 (flumeRuns: each solver at 4-5 resolutions), compared with the finest
-interFoam one.
+interFoam one.  --runup RUNUP_RUN: the run-up beach's runs of the runup
+action (runupRuns: each solver at 10 and 5 mm, MPS also 2.5 mm), the
+maximum run-up against Synolakis's breaking-wave fit.
 """
 
 import os
@@ -33,7 +36,7 @@ import time
 import numpy as np
 
 from mpsvalidation import damBreakRuns as db
-from mpsvalidation import flumeRuns, metrics, runner
+from mpsvalidation import flumeRuns, metrics, runner, runupRuns
 from mpsvalidation.cases import ROOT
 from mpsvalidation.damBreakTank import T_RANGE
 from mpsvalidation.studies import command_line
@@ -193,8 +196,9 @@ def against_reference(rows, ref):
                                                ps_r, ref["onset"])
 
 
-def report(run_dir, out, flume_run=None):
-    """The report of the runs in run_dir (and the flume runs in flume_run):
+def report(run_dir, out, flume_run=None, runup_run=None):
+    """The report of the runs in run_dir (and the flume runs in flume_run,
+    the run-up runs in runup_run):
     out/report.md, runs.csv, the charts and the reference's traces."""
     os.makedirs(out, exist_ok=True)
     rows = collect(run_dir)
@@ -217,6 +221,8 @@ def report(run_dir, out, flume_run=None):
     L += summary_lines(summary)
     if flume_run:
         L += flumeRuns.section(flume_run, out)
+    if runup_run:
+        L += runupRuns.section(runup_run, out)
     L += files_lines()
     with open(os.path.join(out, "report.md"), "w") as f:
         f.write("\n".join(L))
@@ -248,19 +254,29 @@ def main(argv=None):
                    default=[1e3*h for h in flumeRuns.SIZES])
     f.add_argument("--vof", type=float, nargs="*", metavar="MM",
                    default=[1e3*h for h in flumeRuns.SIZES])
+    u = sub.add_parser("runup", help="the run-up beach at several sizes")
+    u.add_argument("run")
+    u.add_argument("--jobs", type=int, default=2)
+    u.add_argument("--mps", type=float, nargs="*", metavar="MM",
+                   default=[1e3*h for h in runupRuns.SIZES["mpsFoam"]])
+    u.add_argument("--vof", type=float, nargs="*", metavar="MM",
+                   default=[1e3*h for h in runupRuns.SIZES["interFoam"]])
     r = sub.add_parser("report")
     r.add_argument("run")
     r.add_argument("--out", required=True)
     r.add_argument("--flume", help="the flume action's run folder")
+    r.add_argument("--runup", help="the runup action's run folder")
     args = ap.parse_args(argv)
     if args.cmd == "run":
         run(os.path.abspath(args.run), args.coarse, args.budget,
             args.finest, args.only)
         return 0
-    if args.cmd == "flume":
-        flumeRuns.run(os.path.abspath(args.run),
-                      {"mpsFoam": [v/1e3 for v in args.mps],
-                       "interFoam": [v/1e3 for v in args.vof]}, args.jobs)
+    if args.cmd in ("flume", "runup"):
+        (flumeRuns if args.cmd == "flume" else runupRuns).run(
+            os.path.abspath(args.run),
+            {"mpsFoam": [v/1e3 for v in args.mps],
+             "interFoam": [v/1e3 for v in args.vof]}, args.jobs)
         return 0
     return report(os.path.abspath(args.run), os.path.abspath(args.out),
-                  args.flume and os.path.abspath(args.flume))
+                  args.flume and os.path.abspath(args.flume),
+                  args.runup and os.path.abspath(args.runup))

@@ -9,7 +9,7 @@ import re
 import numpy as np
 
 from mpsvalidation import damBreakRuns as db
-from mpsvalidation import cases, flumeCase, flumeRuns, foamio, gauges, runner
+from mpsvalidation import cases, flumeCase, flumeRuns, foamio, gauges, runner, runupRuns
 from mpsvalidation.schemeCases import case_a
 
 # The map's axes: maxCo, and maxDeltaT = maxCo dx / U_REF so that maxCo
@@ -229,6 +229,46 @@ def flume_study_rows(path=FLUME_STUDY):
         r["wall"], r["cpu"] = m["clock"], m["cpu"]     # the solver's own
         r["info"] = info
         rows.append(r)
+    return rows
+
+
+RUNUP_STUDY = runupRuns.STUDY_RUN
+
+
+def runup_study_rows(path=RUNUP_STUDY):
+    """The speed-accuracy study's run-up runs (runupRuns), classified:
+    refused (stopped at its start, the solver's message), failed (did not
+    finish, or lost more than runupRuns.MASS_BOUND of its water),
+    inaccurate (its maximum run-up off Synolakis's fit by more than
+    runupRuns.BOUND), stable."""
+    rows = []
+    for m in runupRuns.collect(path) if os.path.isdir(path) else []:
+        if m["status"] == "not run":
+            continue
+        info = dict(kind="runup", solver=m["solver"], method=m["solver"],
+                    dx=m["dx"], dir=m["case"], settings={"spacing": m["dx"]},
+                    case="breaking solitary wave (H/d = 0.30) on the 1:19.85 "
+                    "beach, %s %g mm" % ("l0 =" if m["solver"] == "mpsFoam"
+                                         else "dx =", round(1e3*m["dx"], 3)))
+        message = runupRuns.status_text(m).partition(": ")[2]
+        if m["status"] == "refused":
+            verdict, why = "refused", message
+        elif m["status"] != "ok":
+            verdict, why = "failed", runupRuns.status_text(m)
+        elif abs(m["mass"]) > runupRuns.MASS_BOUND:
+            verdict, why = "failed", "mass changed by %+.2g %% (bound %g %%)" % (
+                100*m["mass"], 100*runupRuns.MASS_BOUND)
+        else:
+            text = ("maximum run-up %.1f mm against Synolakis's %.1f mm at "
+                    "its H/d = %.3f (%+.0f %%), mass %+.3f %%" % (
+                        1e3*m["R_max"], 1e3*m["law"], m["H_over_d"],
+                        100*m["error"], 100*m["mass"]))
+            verdict = "inaccurate" if abs(m["error"]) > runupRuns.BOUND \
+                else "stable"
+            why = text + (" (bound %g %%)" % (100*runupRuns.BOUND)
+                          if verdict == "inaccurate" else "")
+        rows.append(dict(verdict=verdict, why=why, status=m["status"],
+                         cpu=m["cpu"], wall=m["clock"], info=info))
     return rows
 
 

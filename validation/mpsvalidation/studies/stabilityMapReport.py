@@ -9,13 +9,13 @@ import os
 import numpy as np
 
 from mpsvalidation import damBreakRuns as db
-from mpsvalidation import figures
+from mpsvalidation import figures, runupRuns
 from mpsvalidation.cases import ROOT
 from mpsvalidation.studies.stabilityMapMeasure import (
     COURANT, FLUME_CLOSED, FLUME_PROFILE_BOUND, FLUME_STUDY, FRONT_BOUND, REST_END,
-    REST_FLOOR_BOUND, REST_U_BOUND, REST_WINDOW, RMS_BOUND, U_REF, flume_study_rows,
-    measure)
-from mpsvalidation.tables import fmt, write_csv
+    REST_FLOOR_BOUND, REST_U_BOUND, REST_WINDOW, RMS_BOUND, RUNUP_STUDY, U_REF,
+    flume_study_rows, measure, runup_study_rows)
+from mpsvalidation.tables import fmt, md_table, write_csv
 
 COLOURS = {"stable": "#4caf50", "inaccurate": "#ffb300", "failed": "#e53935",
            "refused": "#9e9e9e", "not run": "#ffffff"}
@@ -102,11 +102,12 @@ def report(run_dirs, out):
         run_dirs = [run_dirs]
     rows = [r for d in run_dirs for r in collect(d)]
     if not any(os.path.basename(d) == "coarse" for d in run_dirs):
-        rows += flume_study_rows()
+        rows += flume_study_rows() + runup_study_rows()
     run_dir = run_dirs[0]
     grid = [r for r in rows if r["info"].get("kind", "grid") == "grid"]
     rest = [r for r in rows if r["info"].get("kind") == "rest"]
     flume = [r for r in rows if r["info"].get("kind") == "flume"]
+    beach = [r for r in rows if r["info"].get("kind") == "runup"]
     label = {m["key"]: m["label"] for m in db.METHODS}
     label.update(mpsFoam="mpsFoam", interFoam="interFoam")
     plot_map(os.path.join(out, "map.png"), grid)
@@ -239,10 +240,30 @@ def report(run_dirs, out):
                         fmt(r.get("cpu", np.nan), "%.1f"),
                         fmt(r.get("wall", np.nan), "%.1f")))
         L.append("")
+    if beach:
+        L += ["## Known method-breaking cases (the run-up beach)", "",
+              "tutorials/*/solitaryRunup, the breaking wave, at each "
+              "particle spacing / cell size: the speed-accuracy study's "
+              "run-up runs (mpsvalidation.runupRuns, its runs in %s), "
+              "classified here: **refused** = stopped at its start with the "
+              "solver's message; **inaccurate** = its maximum run-up off "
+              "Synolakis's breaking-wave fit (at the wave height the run has "
+              "at the beach's toe) by more than %g %% (issue 17's figure); "
+              "**failed** = did not finish or lost more than %g %% of its "
+              "water. CPU: the solver's ExecutionTime." % (
+                  os.path.relpath(RUNUP_STUDY, ROOT), 100*runupRuns.BOUND,
+                  100*runupRuns.MASS_BOUND), ""]
+        L += md_table(["case", "solver", "verdict", "why", "CPU (s)", "wall (s)"],
+                      [[r["info"]["case"], r["info"]["solver"], "**%s**" % r["verdict"],
+                        r["why"], fmt(r["cpu"], "%.1f"), fmt(r["wall"], "%.1f")]
+                       for r in beach])
+        L.append("")
     missing = [name for name, got in (
         ("the runs at rest (`--parts rest`)", rest),
         ("the flume's known breaking cases (`--parts flume` and the "
-         "speed-accuracy study's flume runs)", flume)) if not got]
+         "speed-accuracy study's flume runs)", flume),
+        ("the run-up beach (the speed-accuracy study's run-up runs)", beach))
+               if not got]
     if missing:
         L += ["**Not run in this study run** (the shared machine's CPU went "
               "to the other parts first): %s. The dam-break jet impact on "
