@@ -466,6 +466,8 @@ int main(int argc, char *argv[])
     checkControlDictBeforeTime(args);
     #include "createTime.H"
     #include "createMesh.H"
+    // CPU seconds of the start-up's parts, for its log line
+    const scalar meshCpu = runTime.elapsedCpuTime();
 
     // libmps reports every failure as an mps::Error: one that escapes the
     // time loop's own handling (setting up, a restart cloud libmps cannot
@@ -618,6 +620,7 @@ int main(int argc, char *argv[])
         << settings.spacing() << " m, n0 = "
         << simulation.numberDensityKernel().n0 << nl << endl;
 
+    const scalar sceneCpu = runTime.elapsedCpuTime();
     mpsCloud cloud(mesh, settings.cloudName());
     cloud.update(particles, midPlaneZ);
     mpsProbes probes(settings.dict(), runTime, scene, settings.spacing());
@@ -629,6 +632,13 @@ int main(int argc, char *argv[])
             << runTime.timeName() << ": "
             << returnReduce(label(particles.size()), sumOp<label>())
             << " particles" << endl;
+    }
+    {
+        const scalar startCpu = runTime.elapsedCpuTime();
+        Info<< "Start-up: " << startCpu << " s of CPU (time and mesh "
+            << meshCpu << " s, scene and particles " << sceneCpu - meshCpu
+            << " s, cloud and probes" << (restart ? "" : " and the first write")
+            << " " << startCpu - sceneCpu << " s)" << endl;
     }
 
     const scalar maxCo = settings.parameters().timeStep.maxCourant;

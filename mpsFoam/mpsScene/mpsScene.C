@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 
 namespace
 {
@@ -465,14 +466,19 @@ int Foam::mpsScene::idOn(const mps::Vector& x, long fine, long base) const
 
 void Foam::mpsScene::checkWaterThickness(const mps::Particles& particles) const
 {
-    // Lattice indices of the fluid particles, then the shortest run of
-    // consecutive fluid particles along any row and any column.
+    // The shortest run of consecutive fluid particles along any row and any
+    // column of the lattice.  Each run is found once, from the lattice
+    // indices sorted along it (a walk from every particle to both ends of its
+    // run cost O(N x run length) map look-ups: 58 % of the start-up of an
+    // 80,000-particle dam break).
     const scalar l0 = settings_.spacing();
-    std::map<std::pair<long, long>, bool> occupied;
+    using Index = std::pair<long, long>;
+    std::vector<Index> cells;
+    cells.reserve(particles.position.size());
     for (const mps::Vector& x : particles.position)
     {
         const mps::Vector ij = (x - origin_)/l0;
-        occupied[{std::lround(ij[0] - 0.5), std::lround(ij[1] - 0.5)}] = true;
+        cells.push_back({std::lround(ij[0] - 0.5), std::lround(ij[1] - 0.5)});
     }
     // (an Eigen expression would outlive its temporaries: name the type)
     auto at = [&](long i, long j) -> mps::Vector
@@ -481,64 +487,87 @@ void Foam::mpsScene::checkWaterThickness(const mps::Particles& particles) const
     };
     // Where a run stops at a lattice point in another processor's part of
     // the mesh, the water goes on there: no verdict
-    auto cutAt = [&](long i, long j)
+    auto cutAt = [&](const Index& c)
     {
-        const mps::Vector x = at(i, j);
+        const mps::Vector x = at(c.first, c.second);
         if (inMesh(x)) return false;
         const segment* s = nearest(x).second;
         return s && s->processor;
     };
     // Where it stops against a sloped wall the water may thin to nothing
     // (a shoreline): the point past its end lies within l0 of such a wall
-    auto slopedAt = [&](long i, long j)
+    auto slopedAt = [&](const Index& c)
     {
-        const auto [line, d] = mps::nearestLine(wallLines_, at(i, j));
+        const auto [line, d] = mps::nearestLine(wallLines_, at(c.first, c.second));
         return line >= 0 && wallLines_[line].sloped() && d < l0;
     };
     // What the point past an end is, for the message
-    auto endAt = [&](long i, long j) -> std::string
+    auto endAt = [&](const Index& c) -> std::string
     {
-        const mps::Vector x = at(i, j);
+        const mps::Vector x = at(c.first, c.second);
         if (inMesh(x)) return "the free surface";
         return "wall patch " + nearestPatch(x);
     };
-    // A run's length and the lattice points past its two ends
-    struct run { long n; long ia, ja, ib, jb; };
-    auto runAlong = [&](long i, long j, long di, long dj) -> run
+
+    // A run too thin away from a shoreline; the one reported is at the first
+    // particle in (i, j) order, along x before y there
+    struct thinRun { Index first; int axis; long n; Index below, above; };
+    std::optional<thinRun> refused;
+    std::vector<Index> shoreline;
+    for (const int axis : {0, 1})
     {
-        long n = 1, k = 1;
-        for (; occupied.count({i + k*di, j + k*dj}); ++k) ++n;
-        const long ia = i + k*di, ja = j + k*dj;
-        if (Pstream::parRun() && cutAt(ia, ja)) return {3, ia, ja, ia, ja};
-        for (k = 1; occupied.count({i - k*di, j - k*dj}); ++k) ++n;
-        const long ib = i - k*di, jb = j - k*dj;
-        if (Pstream::parRun() && cutAt(ib, jb)) return {3, ia, ja, ib, jb};
-        return {n, ia, ja, ib, jb};
-    };
-    label shore = 0;
-    for (const auto& [ij, unused] : occupied)
-    {
-        bool thin = false;
-        for (const int axis : {0, 1})
+        // (along, across) for axis 0 (x) is (i, j): sort by (across, along)
+        auto index = [axis](long along, long across) -> Index
         {
-            const run r = axis == 0
-                ? runAlong(ij.first, ij.second, 1, 0)
-                : runAlong(ij.first, ij.second, 0, 1);
-            if (r.n >= 3) continue;
-            if (slopedAt(r.ia, r.ja) || slopedAt(r.ib, r.jb)) { thin = true; continue; }
-            const mps::Vector x = at(ij.first, ij.second);
-            FatalIOErrorInFunction(settings_.dict())
-                << "particleSpacing " << l0 << " leaves the water only "
-                << r.n << " particle(s) thick in " << (axis ? "y" : "x")
-                << " at (" << x[0] << ' ' << x[1] << "), between "
-                << endAt(r.ib, r.jb).c_str() << " and "
-                << endAt(r.ia, r.ja).c_str() << "; MPS needs at least 3 across away"
-                << " from a shoreline (water thinning to nothing against a"
-                << " sloped wall, which is allowed). Use a smaller"
-                << " particleSpacing." << exit(FatalIOError);
+            return axis == 0 ? Index{along, across} : Index{across, along};
+        };
+        std::vector<Index> runs(cells.size());
+        std::transform(cells.begin(), cells.end(), runs.begin(), [axis](const Index& c)
+        {
+            return axis == 0 ? Index{c.second, c.first} : c;
+        });
+        std::sort(runs.begin(), runs.end());
+        runs.erase(std::unique(runs.begin(), runs.end()), runs.end());
+        for (std::size_t a = 0, b = 0; a < runs.size(); a = b)
+        {
+            for (b = a + 1; b < runs.size() && runs[b].first == runs[a].first
+                            && runs[b].second == runs[b - 1].second + 1; ++b) {}
+            const long n = long(b - a);
+            if (n >= 3) continue;
+            const long across = runs[a].first;
+            const Index below = index(runs[a].second - 1, across);
+            const Index above = index(runs[b - 1].second + 1, across);
+            if (Pstream::parRun() && (cutAt(above) || cutAt(below))) continue;
+            if (slopedAt(above) || slopedAt(below))
+            {
+                for (std::size_t k = a; k < b; ++k)
+                {
+                    shoreline.push_back(index(runs[k].second, across));
+                }
+                continue;
+            }
+            const Index first = index(runs[a].second, across);
+            if (!refused || first < refused->first)
+            {
+                refused = thinRun{first, axis, n, below, above};
+            }
         }
-        shore += thin;
     }
+    if (refused)
+    {
+        const mps::Vector x = at(refused->first.first, refused->first.second);
+        FatalIOErrorInFunction(settings_.dict())
+            << "particleSpacing " << l0 << " leaves the water only "
+            << refused->n << " particle(s) thick in " << (refused->axis ? "y" : "x")
+            << " at (" << x[0] << ' ' << x[1] << "), between "
+            << endAt(refused->below).c_str() << " and "
+            << endAt(refused->above).c_str() << "; MPS needs at least 3 across away"
+            << " from a shoreline (water thinning to nothing against a"
+            << " sloped wall, which is allowed). Use a smaller"
+            << " particleSpacing." << exit(FatalIOError);
+    }
+    std::sort(shoreline.begin(), shoreline.end());
+    label shore = label(std::unique(shoreline.begin(), shoreline.end()) - shoreline.begin());
     reduce(shore, sumOp<label>());
     if (shore)
     {
