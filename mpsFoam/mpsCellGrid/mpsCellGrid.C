@@ -91,7 +91,7 @@ Foam::label Foam::mpsCellGrid::row(scalar y) const
 }
 
 
-Foam::label Foam::mpsCellGrid::findCell(const point& p) const
+Foam::label Foam::mpsCellGrid::bucket(const point& p) const
 {
     if (cells_.empty()) return -1;
     // Outside the grid (beyond a hair): no cell
@@ -104,14 +104,49 @@ Foam::label Foam::mpsCellGrid::findCell(const point& p) const
     {
         return -1;
     }
-    const label b = row(p.y())*nx_ + column(p.x());
-    // The test is in 3D: p at the mesh's mid-plane
-    const point q(p.x(), p.y(), 0.5*(mesh_.bounds().min().z() + mesh_.bounds().max().z()));
+    return row(p.y())*nx_ + column(p.x());
+}
+
+
+Foam::point Foam::mpsCellGrid::midPlane(const point& p) const
+{
+    // The tests are in 3D: p at the mesh's mid-plane
+    return point(p.x(), p.y(), 0.5*(mesh_.bounds().min().z() + mesh_.bounds().max().z()));
+}
+
+
+Foam::label Foam::mpsCellGrid::findCell(const point& p) const
+{
+    const label b = bucket(p);
+    if (b < 0) return -1;
+    const point q = midPlane(p);
     for (label k = start_[b]; k < start_[b + 1]; ++k)
     {
         if (mesh_.pointInCell(q, cells_[k], test_)) return cells_[k];
     }
     return -1;
+}
+
+
+bool Foam::mpsCellGrid::findTet
+(
+    const point& p, label& celli, label& tetFacei, label& tetPti
+) const
+{
+    celli = tetFacei = tetPti = -1;
+    const label b = bucket(p);
+    if (b < 0) return false;
+    const point q = midPlane(p);
+    for (label k = start_[b]; k < start_[b + 1]; ++k)
+    {
+        mesh_.findTetFacePt(cells_[k], q, tetFacei, tetPti);
+        if (tetFacei != -1)
+        {
+            celli = cells_[k];
+            return true;
+        }
+    }
+    return false;
 }
 
 

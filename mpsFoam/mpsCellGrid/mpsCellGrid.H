@@ -51,12 +51,26 @@ class mpsCellGrid
         label column(scalar x) const;
         label row(scalar y) const;
 
+        //- The bucket of p, or -1 outside the grid
+        label bucket(const point& p) const;
+
+        //- p moved to the mesh's mid-plane in z
+        point midPlane(const point& p) const;
+
 public:
 
         mpsCellGrid(const polyMesh& mesh, polyMesh::cellDecomposition test);
 
         //- The cell holding p (its z ignored), or -1 outside the mesh
         label findCell(const point& p) const;
+
+        //- The cell and the tet of it (polyMesh::findTetFacePt: CELL_TETS's
+        //  own test) holding p, its z ignored; false outside the mesh.  A
+        //  particle built on them needs no search of its own
+        bool findTet
+        (
+            const point& p, label& celli, label& tetFacei, label& tetPti
+        ) const;
 
         //- The cell whose centre is nearest p in x-y (-1: a mesh without
         //  cells), for points outside the mesh

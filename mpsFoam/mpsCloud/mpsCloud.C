@@ -44,11 +44,22 @@ void Foam::mpsCloud::update(const mps::Particles& particles, scalar midPlaneZ)
         const point x(x2[0], x2[1], midPlaneZ);
         // polyMesh::findCell's test (the cells' tets) on the cells near x
         // only: findCell sweeps every cell of the mesh for a point it does
-        // not find near, as each wall and dummy particle outside the mesh is
-        const label celli = grid_.findCell(x);
-        if (celli >= 0)
+        // not find near, as each wall and dummy particle outside the mesh
+        // is.  The particle is built on the tet found: built from x it
+        // would search the cell for it again (particle::locate: a third of
+        // the t = 0 write at 320,000 particles, 2.65 -> 1.68 s of CPU)
+        label celli, tetFacei, tetPti;
+        if (grid_.findTet(x, celli, tetFacei, tetPti))
         {
-            addParticle(new passiveParticle(mesh, x, celli));
+            const tetIndices tet(celli, tetFacei, tetPti);
+            addParticle
+            (
+                new passiveParticle
+                (
+                    mesh, tet.tet(mesh).pointToBarycentric(x), celli,
+                    tetFacei, tetPti
+                )
+            );
         }
         else
         {
