@@ -4,6 +4,7 @@
         [--preconditioners A,B] [--skip diagonal:320000,...] [--levers]
     python3 -m mpsvalidation benchmark parallel [--out DIR] [--end T] [--spacing L0] [--cut X]
     python3 -m mpsvalidation benchmark parallelFlume [--out DIR] [--cut X]
+    python3 -m mpsvalidation benchmark startup [--out DIR] [--steps N]
 
 speed (validation/benchmark/Allrun builds the driver, damBreakBenchmark, and
 runs this): Koshizuka & Oka's dam break with mpsFoam's method at 5k, 20k,
@@ -20,6 +21,8 @@ the water column (studies/benchmarkParallel, results/parallel.md).
 parallelFlume: the coarse flume cut through the water over the step against
 the serial run and a replicate (studies/benchmarkParallelFlume,
 results/parallelFlume.md).
+startup: mpsFoam's start-up and first write against its step at 5k-320k
+(studies/benchmarkStartup, results/startup.md).
 
 Timings on a shared machine are noisy: this is a measurement, never a test;
 every figure is printed with the machine's load.  Issues 6 (speed), 15 (parallel)
@@ -35,7 +38,8 @@ import tempfile
 
 from mpsvalidation.cases import ROOT, study_dir
 from mpsvalidation.runner import load
-from mpsvalidation.studies import benchmarkParallel, benchmarkParallelFlume, command_line
+from mpsvalidation.studies import (benchmarkParallel, benchmarkParallelFlume, benchmarkStartup,
+                                   command_line)
 
 RESULTS = os.path.join(study_dir("benchmark"), "results")
 SIZES = [(5000, 60), (20000, 40), (80000, 20), (320000, 10)]
@@ -208,7 +212,11 @@ def main(argv=None):
     benchmarkParallelFlume.add_arguments(sub.add_parser(
         "parallelFlume", help="the coarse flume on 2 processes against the serial run "
                               "(parallelFlume.md)"))
+    benchmarkStartup.add_arguments(sub.add_parser(
+        "startup", help="mpsFoam's start-up and first write at 5k-320k (startup.md)"))
     args = ap.parse_args(argv)
+    if args.cmd == "startup":
+        return benchmarkStartup.run_action(args)
     if args.cmd == "parallel":
         return benchmarkParallel.run_action(args)
     if args.cmd == "parallelFlume":
