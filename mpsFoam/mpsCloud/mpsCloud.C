@@ -46,8 +46,9 @@ void Foam::mpsCloud::update(const mps::Particles& particles, scalar midPlaneZ)
         // only: findCell sweeps every cell of the mesh for a point it does
         // not find near, as each wall and dummy particle outside the mesh
         // is.  The particle is built on the tet found: built from x it
-        // would search the cell for it again (particle::locate: a third of
-        // the t = 0 write at 320,000 particles, 2.65 -> 1.68 s of CPU)
+        // would search the cell for it again (particle::locate: the t = 0
+        // write of 320,000 particles took 2.27-3.33 s of CPU before,
+        // 1.68-2.22 s after, at load 5.6-7)
         label celli, tetFacei, tetPti;
         if (grid_.findTet(x, celli, tetFacei, tetPti))
         {
