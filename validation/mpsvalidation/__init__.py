@@ -24,7 +24,10 @@ Shared modules (no study imports another study; each imports these):
   damBreakRuns  the dam break as a study run: methods, setup, measure
   gauges        surface gauges and wall impact of the breaking-wave flume
   flumeCase     one flume run read and measured (MPS or VOF)
+  tutorialSizes a tutorial pair run at several spacings / cell sizes
   flumeRuns     the seed flume at several sizes: setup, measure, reference
+  runup         the run-up on a beach read from both twins, against Synolakis
+  runupRuns     the run-up beach at several sizes: measure, report section
   vofSurface, pointClusters   the step sweep's jet test on VOF fields
 
 The studies are modules of mpsvalidation.studies, run by
