@@ -146,3 +146,36 @@ def test_no_allrun_runs_a_python_script(path):
         code = [l.split("#", 1)[0] for l in f]
     scripts = [l.strip() for l in code if re.search(r"python3?\s+\S+\.py\b", l)]
     assert not scripts, scripts
+
+
+def test_no_function_assigns_a_name_its_module_imports():
+    """A local named like an imported module hides the module in the whole
+    function: stabilityMap's setup_rest built `cases = []` and then called
+    `cases.copy_case`, which failed only when the full study ran (the CI
+    study runs its grid part alone)."""
+    found = []
+    for folder, _, files in os.walk(PACKAGE):
+        for name in files:
+            if not name.endswith(".py"):
+                continue
+            path = os.path.join(folder, name)
+            with open(path) as f:
+                tree = ast.parse(f.read())
+            imported = set()
+            for node in tree.body:
+                if isinstance(node, ast.Import):
+                    imported |= {(a.asname or a.name).split(".")[0] for a in node.names}
+                elif isinstance(node, ast.ImportFrom):
+                    imported |= {a.asname or a.name for a in node.names}
+            for fn in ast.walk(tree):
+                if not isinstance(fn, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                    continue
+                arguments = {a.arg for a in fn.args.args + fn.args.kwonlyargs}
+                for node in ast.walk(fn):
+                    if isinstance(node, ast.Name) and isinstance(node.ctx, ast.Store) \
+                            and node.id in imported:
+                        found.append("%s:%d %s() assigns %s" % (os.path.relpath(path, ROOT), node.lineno,
+                                                                 fn.name, node.id))
+                found += ["%s:%d %s() argument %s" % (os.path.relpath(path, ROOT), fn.lineno, fn.name, a)
+                          for a in sorted(arguments & imported)]
+    assert not found, "locals that hide an imported name: " + ", ".join(found)

@@ -88,7 +88,7 @@ def setup_grid(run, levels, methods=None):
 
 
 def setup_rest(run):
-    cases = []
+    made = []
     for method in db.METHODS[:2]:
         folder = "rest_%s" % method["key"]
         d = cases.copy_case(run, folder, CASE_A)
@@ -97,7 +97,7 @@ def setup_rest(run):
                                 method["combo"])
         cd = os.path.join(d, "system", "controlDict")
         cases.foam_set(cd, "endTime", REST_END)
-        cases.append(write_info(d, dict(
+        made.append(write_info(d, dict(
             kind="rest", dir=d, solver="mpsFoam", env={}, method=method["key"],
             dx=0.01, folder=folder, settings={"endTime": REST_END})))
     for suffix, max_dt in (("", "0.002"), ("_maxDeltaT1", "1")):
@@ -107,11 +107,11 @@ def setup_rest(run):
         cases.foam_set(cd, "endTime", REST_END)
         cases.foam_set(cd, "maxDeltaT", max_dt)
         cases.foam_set(cd, "writeInterval", 1)
-        cases.append(write_info(d, dict(
+        made.append(write_info(d, dict(
             kind="rest", dir=d, solver="interFoam", env={}, method="vof",
             dx=0.01, folder=folder, settings={"endTime": REST_END,
                                               "maxDeltaT": max_dt})))
-    return cases
+    return made
 
 
 def still_tank(run, folder):
@@ -169,7 +169,7 @@ def set_wave_height(path, height):
 
 
 def setup_flume(run):
-    cases = []
+    made = []
     for height in HIGH_WAVES:
         for solver in ("mpsFoam", "interFoam"):
             folder = "flume_%s_H%g" % (solver, height)
@@ -180,12 +180,12 @@ def setup_flume(run):
             for case in {vof, d}:
                 set_wave_height(os.path.join(case, "system", "flumeParameters"),
                                 height)
-            cases.append(write_info(d, dict(
+            made.append(write_info(d, dict(
                 kind="flume", case="H = %g m on d = 0.13 m (H/d = %.2f, "
                 "faster paddle), 10 mm" % (height, height/0.13), dir=d,
                 solver=solver, env={}, args=["-coarse"], method=solver,
                 dx=0.01, folder=folder, settings={"waveHeight": height})))
-    return cases
+    return made
 
 
 PARTS = ("grid", "rest", "flume")
@@ -203,16 +203,16 @@ def run(run_dir, coarse=False, parts=PARTS, levels=None, methods=None):
                               runner.solver_note(ROOT)))
     if coarse:
         parts, levels = ("grid",), LEVELS[:1]
-    cases = []
+    made = []
     if "grid" in parts:
-        cases += setup_grid(run_dir, levels or LEVELS, methods)
+        made += setup_grid(run_dir, levels or LEVELS, methods)
     if "rest" in parts:
-        cases += setup_rest(run_dir)
+        made += setup_rest(run_dir)
     if "flume" in parts:
-        cases += setup_flume(run_dir)
+        made += setup_flume(run_dir)
     with open(os.path.join(run_dir, "cases.txt"), "w") as f:
-        f.write("\n".join(c["dir"] for c in cases) + "\n")
-    for c in cases:
+        f.write("\n".join(c["dir"] for c in made) + "\n")
+    for c in made:
         runner.run_case(c["dir"], args=c.get("args", []), env=c["env"],
                              limit=RUN_LIMIT)
 
