@@ -107,6 +107,11 @@ def test_fatal_message():
              "    From somewhere", "after"]
     assert cases.fatal_message(lines) == "bad keyword"
     assert cases.fatal_message(["all well"]) is None
+    # a FatalIOError's location names the run's copy of a file: left out
+    io = ["--> FOAM FATAL IO ERROR: (openfoam-1912)", "particleSpacing 0.0125 leaves the water",
+          "", "file: /work/run/case/constant/mpsProperties from line 41 to line 62.", "",
+          "    From function void Foam::mpsScene::checkWaterThickness"]
+    assert cases.fatal_message(io) == "particleSpacing 0.0125 leaves the water"
 
 
 # --------------------------------------------------- measures on the cases

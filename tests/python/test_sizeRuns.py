@@ -38,7 +38,7 @@ def measured(solver, dx, status, error=np.nan, mass=np.nan, message=""):
 def test_runup_runs_are_refused_failed_inaccurate_or_stable(monkeypatch, tmp_path):
     rows = [measured("mpsFoam", 0.0025, "refused",
                      message="particleSpacing 0.0025 leaves the water only 2 particle(s) "
-                             "thick file: /run/constant/mpsProperties from line 1"),
+                             "thick."),
             measured("mpsFoam", 0.01, "failed", message="a particle crossed a wall"),
             measured("mpsFoam", 0.005, "ok", error=-0.29, mass=-8e-5),
             measured("interFoam", 0.01, "ok", error=0.058, mass=-2e-3),
@@ -53,7 +53,7 @@ def test_runup_runs_are_refused_failed_inaccurate_or_stable(monkeypatch, tmp_pat
                         ("interFoam", 0.01, "failed"),
                         # 14.9 %: inside the 15 % bound
                         ("interFoam", 0.005, "stable")]
-    # the solver's message without its file location (a run folder's path)
+    # the solver's message, without its closing full stop
     assert got[0]["why"].endswith("2 particle(s) thick")
     assert got[1]["why"] == "failed: a particle crossed a wall"
     assert "-29 %" in got[2]["why"] and "bound 15 %" in got[2]["why"]

@@ -85,7 +85,9 @@ def copy_case(run, folder, case, clean=True):
 
 def fatal_message(lines):
     """The text of the first FOAM FATAL error in a log's lines (up to its
-    'From ...' or 'FOAM exiting' line), or None when there is none."""
+    'From ...' or 'FOAM exiting' line), or None when there is none.  A
+    FatalIOError's 'file: PATH from line N to line M.' is left out: in a
+    study's report it would name a run folder, not the project's file."""
     start = next((i for i, l in enumerate(lines) if "FOAM FATAL" in l), None)
     if start is None:
         return None
@@ -93,7 +95,7 @@ def fatal_message(lines):
     for l in lines[start + 1:]:
         if l.strip().startswith("From ") or l.startswith("FOAM exiting"):
             break
-        if l.strip():
+        if l.strip() and not l.strip().startswith("file: "):
             msg.append(l.strip())
     return " ".join(msg)
 

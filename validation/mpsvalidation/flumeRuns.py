@@ -272,14 +272,14 @@ def section(run_dir, out):
           "| arrival - ref (s) | run |",
           "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
+        # the solver's message is under the table (Not in the charts)
         status = r["status"]
-        if r["message"]:
-            status += ": " + r["message"]
         big = np.max(r["peak"])/RHO_G_H if "peak" in r else np.nan
         L.append("| %s%s | %g | %s | %s | %s | %s | %s | %s | %s | %s | %s "
                  "| %s | %s | %s |"
                  % (LABEL[r["solver"]], " (reference)" if r["reference"]
-                    else "", round(1e3*r["dx"], 3), r["size"], status,
+                    else "", round(1e3*r["dx"], 3),
+                    "n/a" if r["size"] is None else r["size"], status,
                     fmt(r["cpu"], "%.0f"), fmt(r["clock"], "%.0f"),
                     fmt(r["arrival"], "%.3f"), fmt(big, "%.2f"),
                     fmt(r["F_peak"], "%.0f"),

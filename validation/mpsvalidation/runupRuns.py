@@ -122,9 +122,8 @@ def plot(path, rows):
 
 
 def status_text(r):
-    """The status and the solver's message, without the message's file
-    location (a run folder's path)."""
-    message = r["message"].split(" file: ")[0].rstrip(". ")
+    """The status and the solver's message (cases.fatal_message)."""
+    message = r["message"].rstrip(". ")
     return r["status"] + (": " + message if message else "")
 
 
