@@ -61,3 +61,20 @@ def test_largest_jet():
     # only the candidates count: without point 6 the two-column group has 3
     some = np.array([0, 1, 2, 3, 4, 5])
     assert sorted(largest_jet(x, y, some, column, 0.15, 3, 1)) in ([0, 1, 2], [3, 4, 5])
+
+
+def test_set_top_entry_keeps_the_includes(tmp_path):
+    """A size study's spacing override stays in force: the entry is set by
+    text, the #includeIfPresent line and the rest of the file kept (with
+    foamDictionary -set the modelTerms flume's viscosity and wall-layer
+    variants lost it and ran at 5 mm instead of 10)."""
+    path = tmp_path / "mpsProperties"
+    path.write_text('particleSpacing 0.005;\n#includeIfPresent "particleSpacing"\n'
+                    "viscosity       1e-06;\nstabilisation { type collision; }\n")
+    cases.set_top_entry(str(path), "viscosity", 0)
+    cases.set_top_entry(str(path), "wallLayers", 2)
+    text = path.read_text()
+    assert '#includeIfPresent "particleSpacing"' in text
+    assert "viscosity       0;" in text and "1e-06" not in text
+    assert text.rstrip().endswith("wallLayers 2;")
+    assert "stabilisation { type collision; }" in text

@@ -46,6 +46,24 @@ def foam_set(path, entry, value):
                     path], check=True, stdout=subprocess.DEVNULL)
 
 
+def set_top_entry(path, entry, value):
+    """A top-level `entry value;` of a dictionary set by text, or added at
+    its end: foamDictionary -set writes the whole file back expanded, which
+    drops its #include and #includeIfPresent lines (an mpsProperties then
+    loses the constant/particleSpacing a size study writes, and runs at the
+    tutorial's own spacing) and evaluates its #eval entries."""
+    with open(path) as f:
+        text = f.read()
+    text, n = re.subn(r"(?m)^(%s\s+)[^;]*;" % re.escape(entry),
+                      lambda m: "%s%s;" % (m.group(1), value), text)
+    if n > 1:
+        raise SystemExit("%s: %d top-level %s entries" % (path, n, entry))
+    if n == 0:
+        text = text.rstrip("\n") + "\n\n%s %s;\n" % (entry, value)
+    with open(path, "w") as f:
+        f.write(text)
+
+
 def scale_time_step(control_dict, factor):
     """A replicate's time-step limits: maxCo and maxDeltaT x factor (None:
     the run itself, unchanged)."""

@@ -26,7 +26,7 @@ import os
 import numpy as np
 
 from mpsvalidation import flumeRuns
-from mpsvalidation.cases import VALIDATION, foam_set
+from mpsvalidation.cases import VALIDATION, foam_set, set_top_entry
 from mpsvalidation.metrics import REL_MIN, matters
 from mpsvalidation.mpsSchemes import write_schemes
 from mpsvalidation.tables import fmt
@@ -86,7 +86,11 @@ def run(run_dir, jobs=1):
         case, env = flumeRuns.setup(run_dir, solver, DX, folder)
         for path, entries in changes.items():
             for key, value in entries.items():
-                foam_set(os.path.join(case, path), key, value)
+                # top-level MPS entries by text (foamDictionary would drop
+                # mpsProperties' #includeIfPresent "particleSpacing": those
+                # runs were at 5 mm); VOF's phase entries with foamDictionary
+                (foam_set if "/" in key else set_top_entry)(
+                    os.path.join(case, path), key, value)
         if schemes:
             write_schemes(os.path.join(case, "constant",
                                              "mpsProperties"),
@@ -186,13 +190,17 @@ def report(run_dir):
                               - 1))
 
         def cell(k, spec):
+            # a run that stopped has no impact to measure: what its probes
+            # held before the stop is not one
+            if r["status"] != "ok":
+                return "n/a"
             d = "" if folder.endswith("_base") else " (%s)" % fmt(
                 r[k] - base[k], "%+" + spec[1:])
             return fmt(r[k], spec) + d
+        message = r["message"].split(" The last good state")[0]
         L.append("| %s %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |"
                  % ("MPS" if prefix == "mps" else "VOF", term,
-                    r["status"] + (": " + r["message"] if r["message"]
-                                   else ""),
+                    r["status"] + (": " + message if message else ""),
                     cell("peak", "%.2f"), cell("peak_ma", "%.2f"),
                     cell("force", "%.0f"), cell("arrival", "%.3f"),
                     fmt(profile_error(r, ref), "%.2f"),

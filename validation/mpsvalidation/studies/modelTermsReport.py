@@ -169,12 +169,13 @@ def conclusion(table, spacing):
         groups[key].append("%s (CPU %s)" % (name, fmt(100*t["rel_cpu"], "%+.0f %%")))
     if not any(groups.values()):
         return []
+    needed = ("; the run fails without %s" % "; ".join(groups["needed"])
+              if groups["needed"] else "; every run finishes")
     return ["**In short.** One term changed at a time on the dam break at %g mm: "
             "beyond the replicates' spread and %g %% of the base, the answer "
-            "changes with %s; it does not with %s; the run fails without %s."
+            "changes with %s; it does not with %s%s."
             % (1e3*spacing, 100*REL_MIN, "; ".join(groups["changes"]) or "none",
-               "; ".join(groups["no change"]) or "none",
-               "; ".join(groups["needed"]) or "none"), ""]
+               "; ".join(groups["no change"]) or "none", needed), ""]
 
 
 def failure(r):
