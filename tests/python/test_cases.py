@@ -78,3 +78,14 @@ def test_set_top_entry_keeps_the_includes(tmp_path):
     assert "viscosity       0;" in text and "1e-06" not in text
     assert text.rstrip().endswith("wallLayers 2;")
     assert "stabilisation { type collision; }" in text
+
+
+def test_set_top_entry_without_add_refuses_a_missing_entry(tmp_path):
+    """stabilityMap's higher waves set flumeParameters' waveHeight: a file
+    without one stops the study rather than getting one added."""
+    path = tmp_path / "flumeParameters"
+    path.write_text("depth 0.13;\nwaveHeight 0.09;\n")
+    cases.set_top_entry(str(path), "waveHeight", "0.107", add=False)
+    assert path.read_text() == "depth 0.13;\nwaveHeight 0.107;\n"
+    with pytest.raises(SystemExit):
+        cases.set_top_entry(str(path), "gauge1", "0.5", add=False)

@@ -46,7 +46,7 @@ def foam_set(path, entry, value):
                     path], check=True, stdout=subprocess.DEVNULL)
 
 
-def set_top_entry(path, entry, value):
+def set_top_entry(path, entry, value, add=True):
     """A top-level `entry value;` of a dictionary set by text, or added at
     its end: foamDictionary -set writes the whole file back expanded, which
     drops its #include and #includeIfPresent lines (an mpsProperties then
@@ -56,8 +56,8 @@ def set_top_entry(path, entry, value):
         text = f.read()
     text, n = re.subn(r"(?m)^(%s\s+)[^;]*;" % re.escape(entry),
                       lambda m: "%s%s;" % (m.group(1), value), text)
-    if n > 1:
-        raise SystemExit("%s: %d top-level %s entries" % (path, n, entry))
+    if n > 1 or (n == 0 and not add):
+        raise SystemExit("%s: %d top-level %s entries, not one" % (path, n, entry))
     if n == 0:
         text = text.rstrip("\n") + "\n\n%s %s;\n" % (entry, value)
     with open(path, "w") as f:

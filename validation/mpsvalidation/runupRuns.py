@@ -74,7 +74,6 @@ def measure_case(case, solver, h):
     r.update((k, a[k]) for k in ("R_max", "t_max", "H", "law", "error",
                                  "mass", "size"))
     r["H_over_d"] = a["H"]/par["depth"]
-    r["cpu"] = a["cpu"] if a["cpu"] is not None else r["cpu"]
     r["within"] = bool(abs(r["error"]) <= BOUND
                        and abs(r["mass"]) <= MASS_BOUND)
     return r

@@ -155,19 +155,6 @@ def still_tank(run, folder):
     return d
 
 
-def set_wave_height(path, height):
-    """waveHeight in flumeParameters (by text: foamDictionary -set would
-    expand the file's #eval entries)."""
-    with open(path) as f:
-        text = f.read()
-    text, n = re.subn(r"(?m)^(waveHeight\s+)[^;]*;", r"\g<1>%g;" % height,
-                      text)
-    if n != 1:
-        raise SystemExit("%s: no single waveHeight entry" % path)
-    with open(path, "w") as f:
-        f.write(text)
-
-
 def setup_flume(run):
     made = []
     for height in HIGH_WAVES:
@@ -178,8 +165,8 @@ def setup_flume(run):
                  if solver == "mpsFoam" else vof)
             # The MPS twin holds its own copy of flumeParameters
             for case in {vof, d}:
-                set_wave_height(os.path.join(case, "system", "flumeParameters"),
-                                height)
+                cases.set_top_entry(os.path.join(case, "system", "flumeParameters"),
+                                    "waveHeight", "%g" % height, add=False)
             made.append(write_info(d, dict(
                 kind="flume", case="H = %g m on d = 0.13 m (H/d = %.2f, "
                 "faster paddle), 10 mm" % (height, height/0.13), dir=d,

@@ -250,9 +250,8 @@ def runup_study_rows(path=RUNUP_STUDY):
                     case="breaking solitary wave (H/d = 0.30) on the 1:19.85 "
                     "beach, %s %g mm" % ("l0 =" if m["solver"] == "mpsFoam"
                                          else "dx =", round(1e3*m["dx"], 3)))
-        message = runupRuns.status_text(m).partition(": ")[2]
         if m["status"] == "refused":
-            verdict, why = "refused", message
+            verdict, why = "refused", m["message"].rstrip(". ")
         elif m["status"] != "ok":
             verdict, why = "failed", runupRuns.status_text(m)
         elif abs(m["mass"]) > runupRuns.MASS_BOUND:
