@@ -185,6 +185,7 @@ def plot(path, rows, ref):
     fig, axes = plt.subplots(1, 2, figsize=(12, 4.8))
     style = {"mpsFoam": dict(color="C0", marker="o"),
              "interFoam": dict(color="C1", marker="^")}
+    labels = {}
     for ax, (key, label) in zip(axes, METRICS):
         good = [r for r in rows if r["status"] == "ok" and not r["reference"]
                 and np.isfinite(_value(r, key)) and _value(r, key) > 0]
@@ -195,12 +196,9 @@ def plot(path, rows, ref):
                 continue
             ax.plot([r["cpu"] for r in rs], [_value(r, key) for r in rs],
                     "-", ms=7, label=LABEL[s], **style[s])
-            for r in rs:
-                ax.annotate("%g mm" % round(1e3*r["dx"], 3),
-                            (r["cpu"], _value(r, key)),
-                            textcoords="offset points",
-                            xytext=(5, 4) if s == "interFoam" else (5, -11),
-                            fontsize=8)
+            labels.setdefault(ax, []).extend(
+                (r["cpu"], _value(r, key), "%g mm" % round(1e3*r["dx"], 3),
+                 "k") for r in rs)
         front = pareto([(r["cpu"], _value(r, key)) for r in good])
         if front:
             pts = sorted((good[i]["cpu"], _value(good[i], key))
@@ -223,6 +221,9 @@ def plot(path, rows, ref):
         ax.legend(fontsize=7)
     fig.suptitle("Seed flume (step 0.30 m): wall pressure against the "
                  "finest interFoam run", fontsize=10)
+    fig.tight_layout()
+    for ax, ls in labels.items():
+        figures.label_points(ax, ls, fontsize=8)
     fig.tight_layout()
     figures.save(fig, path, dpi=110, tight=True)
 

@@ -92,6 +92,7 @@ def plot(path, rows):
     style = {"mpsFoam": dict(color="C0", marker="o"),
              "interFoam": dict(color="C1", marker="^")}
     good = [r for r in rows if r["status"] == "ok"]
+    labels = []
     for s in SOLVERS:
         rs = sorted([r for r in good if r["solver"] == s],
                     key=lambda r: r["cpu"])
@@ -99,12 +100,9 @@ def plot(path, rows):
             continue
         ax.plot([r["cpu"] for r in rs], [100*abs(r["error"]) for r in rs],
                 "-", ms=7, label=LABEL[s], **style[s])
-        for r in rs:
-            ax.annotate("%g mm (%+.0f %%)" % (round(1e3*r["dx"], 3),
-                                              100*r["error"]),
-                        (r["cpu"], 100*abs(r["error"])),
-                        textcoords="offset points", xytext=(6, -3),
-                        fontsize=8)
+        labels += [(r["cpu"], 100*abs(r["error"]),
+                    "%g mm (%+.0f %%)" % (round(1e3*r["dx"], 3),
+                                          100*r["error"]), "k") for r in rs]
     ax.axhline(100*BOUND, color="k", ls="--", lw=0.8,
                label="issue 17's bound, %g %%" % (100*BOUND))
     ax.set_xscale("log")
@@ -117,6 +115,8 @@ def plot(path, rows):
                  "error against cost", fontsize=10)
     ax.grid(alpha=0.3, which="both")
     ax.legend(fontsize=8, loc="lower left")
+    fig.tight_layout()
+    figures.label_points(ax, labels, fontsize=8)
     figures.save(fig, path, dpi=110, tight=True)
 
 

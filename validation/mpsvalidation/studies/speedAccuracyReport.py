@@ -37,10 +37,6 @@ METRICS = [
 STYLE = {"mpsStandard": dict(color="C0", marker="o"),
          "mpsImproved": dict(color="C2", marker="s"),
          "vof": dict(color="C1", marker="^")}
-# Where each method's spacing labels go (points), so that two methods at
-# the same spacing and cost do not write over each other
-LABEL_OFFSET = {"mpsStandard": (5, -11), "mpsImproved": (5, 5),
-                "vof": (5, 5)}
 
 
 def usable(r, key):
@@ -51,6 +47,7 @@ def usable(r, key):
 def plot_metric(path, rows, key, label, unit):
     plt = figures.pyplot()
     fig, axes = plt.subplots(1, 2, figsize=(12, 5))
+    labels = {}
     for ax, cost, cost_label in ((axes[0], "cpu", "CPU time of the run "
                                   "(s, user + system)"),
                                  (axes[1], "wall", "wall-clock time of the "
@@ -65,11 +62,9 @@ def plot_metric(path, rows, key, label, unit):
             y = [r[key] for r in rs]
             ax.plot(x, y, "-", label=m["label"], lw=1.3, ms=7,
                     **STYLE[m["key"]])
-            for r in rs:
-                ax.annotate("%.3g" % (1e3*r["dx"]), (r[cost], r[key]),
-                            textcoords="offset points",
-                            xytext=LABEL_OFFSET[m["key"]], fontsize=7,
-                            color=STYLE[m["key"]]["color"])
+            labels.setdefault(ax, []).extend(
+                (r[cost], r[key], "%.3g" % (1e3*r["dx"]),
+                 STYLE[m["key"]]["color"]) for r in rs)
         pts = [(r[cost], r[key]) for r in good]
         front = pareto(pts)
         if front:
@@ -90,6 +85,11 @@ def plot_metric(path, rows, key, label, unit):
         ax.legend(fontsize=8)
     fig.suptitle("Dam break: %s against cost (labels: l0 = dx in mm; "
                  "one core each, one run at a time)" % label, fontsize=9)
+    # labels placed on the final layout: two methods at the same spacing
+    # and cost do not write over each other
+    fig.tight_layout(rect=(0, 0, 1, 0.95))
+    for ax, ls in labels.items():
+        figures.label_points(ax, ls)
     fig.tight_layout(rect=(0, 0, 1, 0.95))
     figures.save(fig, path, dpi=110, tight=True)
 
