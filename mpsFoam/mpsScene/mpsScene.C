@@ -3,6 +3,7 @@
 #include "emptyPolyPatch.H"
 #include "processorPolyPatch.H"
 #include "mpsWallMotion.H"
+#include "mpsWater.H"
 #include "mps/scene/Lattice.hpp"
 #include "mps/operators/Kernel.hpp"
 
@@ -290,6 +291,9 @@ mps::Particles Foam::mpsScene::build(const volScalarField& water) const
     const latticeCells cells = mapLatticeCells();
     auto cellOf = [&](const mps::Vector& x) { return cells.at(x, l0); };
 
+    // A lattice point is fluid where the field puts water at the point
+    // itself, not where its cell is more than half full (mpsWater.H)
+    const mpsWater waterAt(mesh_, water);
     mps::Particles particles;
     mps::addFluidParticles
     (
@@ -297,14 +301,14 @@ mps::Particles Foam::mpsScene::build(const volScalarField& water) const
         [&](const mps::Vector& x)
         {
             const label celli = cellOf(x);
-            return celli >= 0 && water[celli] > 0.5 && !besideSlopedWall(x);
+            return celli >= 0 && waterAt.at(celli, x) && !besideSlopedWall(x);
         }
     );
     if (returnReduce(label(particles.size()), sumOp<label>()) == 0)
     {
         FatalErrorInFunction
-            << "no water: " << water.name() << " exceeds 0.5 in no cell at"
-            << " a lattice point of spacing " << l0 << nl
+            << "no water: " << water.name() << " puts water at no"
+            << " lattice point of spacing " << l0 << nl
             << "    Run setFields first, or check setFieldsDict"
             << exit(FatalError);
     }

@@ -7,7 +7,8 @@ Class
 
 Description
     The MPS scene of a 2D OpenFOAM case: fluid particles on the l0 lattice
-    wherever the water field marks water (> 0.5), wall and dummy particles in
+    wherever the water field puts water at the point (mpsWater: the
+    surface rebuilt as a line in each cell it cuts), wall and dummy particles in
     layers behind every wall-type patch, corners included.
 
     Behind a wall that is neither horizontal nor vertical (a beach, a

@@ -527,6 +527,28 @@ def test_mpsFoam_solitaryRunup():
     check(deepest < 0, "no fluid particle centre behind the beach")
 
 
+def test_mpsFoam_solitaryRunupFineStart():
+    """The beach at l0 = 2.5 mm starts (issue 17 item 2): the MPS mesh's
+    cells along the waterline are cut by the still water (setAlphaField),
+    and a lattice point in one that is more than half full lies above the
+    water when the cell reaches above it. With alpha > 0.5 per cell the
+    point at y = 0.10125 m became fluid, a 2-particle run the thickness check
+    refused; with the surface rebuilt in the cell (mpsWater) every fluid
+    centre lies below the 0.10 m still water and the thin water at the
+    shoreline is reported. Start-up only (one step of 1e-6 s)."""
+    case = os.path.join(fresh_tutorials("mpsFoam_solitaryRunupFine"), "mpsFoam", "solitaryRunup")
+    env = dict(os.environ, SPACING="0.0025", NOSOLVE="1")
+    subprocess.run(["./Allrun"], cwd=case, env=env, check=True, stdout=subprocess.DEVNULL)
+    foam_dict(case, "system/controlDict", "endTime", "1e-6")
+    result = run(["mpsFoam"], case, log="log.mpsFoam")
+    check("Shoreline:" in result.stdout, "the thin water at the shoreline reported, not refused")
+    c = foamio.read_cloud(case, "0", fields=("kind",))
+    y = c["positions"][c["kind"] == 0, 1]
+    # measured 2026-12-21: 47,482 fluid particles, the top row at 0.09875 m
+    print("  %d fluid particles, the highest centre at y = %.5f m" % (len(y), y.max()))
+    check(abs(y.max() - (0.10 - 0.00125)) < 1e-9, "the top fluid row half a spacing below the still water")
+
+
 def test_interFoam_solitaryRunup():
     """The VOF twin at 10 mm: the beach cut out of the background mesh, the
     water's volume kept."""

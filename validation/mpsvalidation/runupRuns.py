@@ -35,8 +35,8 @@ LABEL = {"mpsFoam": "MPS (tutorial schemes)", "interFoam": "interFoam (VOF)"}
 # lattice or the mesh only for 10/k mm (607 and 397 are prime): 10 and
 # 5 mm run in both; 3.33 mm would cost about 3x and 2.5 mm about 8x the
 # 5 mm runs (800-1100 s of CPU), beyond this study's budget for VOF;
-# mpsFoam refuses 2.5 mm at the start (the water-thickness check, at the
-# waterline: a known way the method breaks, which the stability map lists).
+# MPS runs 2.5 mm too (refused at its start until mpsWater rebuilt the
+# surface in the waterline's cut cells; a refusal is reported as one).
 SIZES = {"mpsFoam": (0.01, 0.005, 0.0025), "interFoam": (0.01, 0.005)}
 BOUND = runup.BOUND
 MASS_BOUND = runup.MASS_BOUND
