@@ -14,6 +14,34 @@
 
 namespace
 {
+    // Whether the segment a-b meets the box [lo, hi] (Liang & Barsky's
+    // clipping: the parameter range of the segment inside each slab)
+    bool segmentCrossesBox
+    (
+        const mps::Vector& a,
+        const mps::Vector& b,
+        const mps::Vector& lo,
+        const mps::Vector& hi
+    )
+    {
+        double t0 = 0, t1 = 1;
+        for (const int axis : {0, 1})
+        {
+            const double d = b[axis] - a[axis];
+            if (d == 0)
+            {
+                if (a[axis] < lo[axis] || a[axis] > hi[axis]) return false;
+                continue;
+            }
+            double ta = (lo[axis] - a[axis])/d, tb = (hi[axis] - a[axis])/d;
+            if (ta > tb) std::swap(ta, tb);
+            t0 = std::max(t0, ta);
+            t1 = std::min(t1, tb);
+            if (t0 > t1) return false;
+        }
+        return true;
+    }
+
     Foam::scalar segmentDistance
     (
         const mps::Vector& x,
@@ -288,7 +316,12 @@ mps::Particles Foam::mpsScene::build(const volScalarField& water) const
         mps::Vector(bb.max().x(), bb.max().y())
     };
 
-    const latticeCells cells = mapLatticeCells();
+    if (latticeCells_.cell.empty())
+    {
+        FatalErrorInFunction
+            << "buildInteriorMap() must come before build()" << exit(FatalError);
+    }
+    const latticeCells& cells = latticeCells_;
     auto cellOf = [&](const mps::Vector& x) { return cells.at(x, l0); };
 
     // A lattice point is fluid where the field puts water at the point
@@ -803,37 +836,48 @@ Foam::label Foam::mpsScene::latticeCells::at
 void Foam::mpsScene::buildInteriorMap()
 {
     const scalar l0 = settings_.spacing();
-    const boundBox bb(mesh_.points(), false);
-    interiorLower_ = origin_;
-    for (const int axis : {0, 1})
+    latticeCells_ = mapLatticeCells();
+    const latticeCells& map = latticeCells_;
+    interiorLower_ = map.lower;
+    interiorColumns_ = map.columns;
+    interiorRows_ = map.rows;
+    // A square is wholly inside when its centre is in a cell and no
+    // boundary face of this processor's mesh (wall, open or processor)
+    // crosses it: the square is connected, so the mesh's boundary would
+    // have to cross it for part of it to lie outside. A face along the
+    // square's edge does not count (the walls lie on the lattice lines):
+    // the test square is a hair, l0/2000, inside the square on each side.
+    // One look-up a square and a few per boundary face, instead of five
+    // point-in-mesh searches a square (the centre and four corners), 23 %
+    // of the start-up of an 80,000-particle dam break.
+    interior_.assign(map.cell.size(), 0);
+    forAll(map.cell, k)
     {
-        interiorLower_[axis] +=
-            std::floor((bb.min()[axis] - origin_[axis])/l0 + 1e-9)*l0;
+        interior_[k] = map.cell[k] >= 0;
     }
-    interiorColumns_ =
-        long(std::ceil((bb.max().x() - interiorLower_[0])/l0 - 1e-9));
-    interiorRows_ =
-        long(std::ceil((bb.max().y() - interiorLower_[1])/l0 - 1e-9));
-    interior_.assign(std::max(0L, interiorColumns_*interiorRows_), 0);
-    // A square is inside when its centre and its corners (a hair inside
-    // the square) are: the walls lie on the lattice lines, so a square
-    // holds no wall but along its edges
-    const scalar corner = 0.5*l0*(1 - 1e-3);
-    for (long j = 0; j < interiorRows_; ++j)
+    const scalar hair = 0.5e-3*l0;
+    for (const segment& s : segments_)
     {
-        for (long i = 0; i < interiorColumns_; ++i)
+        const long i0 = std::max(0L,
+            long(std::floor((std::min(s.a[0], s.b[0]) - map.lower[0])/l0)));
+        const long i1 = std::min(map.columns - 1,
+            long(std::floor((std::max(s.a[0], s.b[0]) - map.lower[0])/l0)));
+        const long j0 = std::max(0L,
+            long(std::floor((std::min(s.a[1], s.b[1]) - map.lower[1])/l0)));
+        const long j1 = std::min(map.rows - 1,
+            long(std::floor((std::max(s.a[1], s.b[1]) - map.lower[1])/l0)));
+        for (long j = j0; j <= j1; ++j)
         {
-            const mps::Vector c =
-                interiorLower_ + l0*mps::Vector(i + 0.5, j + 0.5);
-            bool inside = inMesh(c);
-            for (const scalar dx : {-corner, corner})
+            for (long i = i0; i <= i1; ++i)
             {
-                for (const scalar dy : {-corner, corner})
+                const mps::Vector lo =
+                    map.lower + l0*mps::Vector(i, j) + mps::Vector::Constant(hair);
+                const mps::Vector hi = lo + mps::Vector::Constant(l0 - 2*hair);
+                if (segmentCrossesBox(s.a, s.b, lo, hi))
                 {
-                    inside = inside && inMesh(c + mps::Vector(dx, dy));
+                    interior_[j*map.columns + i] = 0;
                 }
             }
-            interior_[j*interiorColumns_ + i] = inside;
         }
     }
 }

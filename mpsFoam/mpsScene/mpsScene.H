@@ -146,6 +146,27 @@ private:
         //- Point-in-mesh search by face planes (inMesh)
         mpsCellGrid insideGrid_;
 
+        //- The cell of each lattice point of this processor's mesh box
+        //  (-1 outside the mesh), found cell by cell: the lattice points in
+        //  a cell's bounding box tested against that cell alone, with
+        //  polyMesh::findCell's test (its tets), so the particles are those
+        //  findCell placed. (polyMesh's cell octree, which this replaces,
+        //  spent about 1 ms a point on these one-cell-thick meshes: 36 of
+        //  the 44 s of CPU before the first step of damBreakZhou at 10 mm.)
+        //  x must be a lattice point
+        struct latticeCells
+        {
+            mps::Vector lower;        // centre of point (0, 0) minus l0/2
+            long columns = 0, rows = 0;
+            std::vector<label> cell;  // row by row
+            label at(const mps::Vector& x, scalar l0) const;
+        };
+        latticeCells mapLatticeCells() const;
+
+        //- The map of mapLatticeCells, made once by buildInteriorMap and
+        //  used again by build (empty before)
+        latticeCells latticeCells_;
+
         //- Squares of side l0 on the lattice (centred on the lattice
         //  points) that lie wholly inside this processor's mesh, row by row
         //  over its bounding box: a particle in one needs no search of the
@@ -175,7 +196,8 @@ public:
         void checkWallThickness() const;
 
         //- Set up surelyInside (once the particle estimate has passed: the
-        //  map has a byte per l0 square of the mesh box)
+        //  map has a byte per l0 square of the mesh box), and the cell of
+        //  each lattice point that build places particles by: before build
         void buildInteriorMap();
 
         //- Whether x lies in a lattice square wholly inside the mesh: true
@@ -193,23 +215,6 @@ public:
         //- The id of the lattice point at x: its index in the whole mesh's
         //  lattice (wall layers included), row by row
         int latticeId(const mps::Vector& x) const;
-
-        //- The cell of each lattice point of this processor's mesh box
-        //  (-1 outside the mesh), found cell by cell: the lattice points in
-        //  a cell's bounding box tested against that cell alone, with
-        //  polyMesh::findCell's test (its tets), so the particles are those
-        //  findCell placed. (polyMesh's cell octree, which this replaces,
-        //  spent about 1 ms a point on these one-cell-thick meshes: 36 of
-        //  the 44 s of CPU before the first step of damBreakZhou at 10 mm.)
-        //  x must be a lattice point
-        struct latticeCells
-        {
-            mps::Vector lower;        // centre of point (0, 0) minus l0/2
-            long columns = 0, rows = 0;
-            std::vector<label> cell;  // row by row
-            label at(const mps::Vector& x, scalar l0) const;
-        };
-        latticeCells mapLatticeCells() const;
 
         //- Whether x lies in a cell of this processor's mesh: the test of
         //  a point against the faces' planes (exact for convex cells; only
