@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numeric>
 #include <optional>
 
 namespace
@@ -90,6 +91,7 @@ Foam::mpsScene::mpsScene(const fvMesh& mesh, const mpsSettings& settings)
     }
 
     collectSegments();
+    bucketSegments();
     joinWallLines();
     checkLattice();
     // The tets the cell searches test, built here on every processor
@@ -276,13 +278,98 @@ void Foam::mpsScene::checkLattice() const
 }
 
 
+void Foam::mpsScene::bucketSegments()
+{
+    if (segments_.empty()) return;
+    mps::Vector lo = segments_.front().a, hi = lo;
+    for (const segment& s : segments_)
+    {
+        for (const mps::Vector& v : {s.a, s.b})
+        {
+            lo = lo.cwiseMin(v);
+            hi = hi.cwiseMax(v);
+        }
+    }
+    // About one bucket per segment, none smaller than a particle spacing
+    const mps::Vector size = hi - lo;
+    bucketSide_ = std::max
+    (
+        settings_.spacing(),
+        std::sqrt(std::max(size[0]*size[1], sqr(size.maxCoeff()/segments_.size()))
+                 /segments_.size())
+    );
+    bucketLower_ = lo;
+    bucketColumns_ = long(size[0]/bucketSide_) + 1;
+    bucketRows_ = long(size[1]/bucketSide_) + 1;
+    segmentBuckets_.assign(bucketColumns_*bucketRows_, {});
+    forAll(segments_, k)
+    {
+        const segment& s = segments_[k];
+        const mps::Vector a = (s.a.cwiseMin(s.b) - lo)/bucketSide_;
+        const mps::Vector b = (s.a.cwiseMax(s.b) - lo)/bucketSide_;
+        for (long j = long(a[1]); j <= std::min(long(b[1]), bucketRows_ - 1); ++j)
+        {
+            for (long i = long(a[0]); i <= std::min(long(b[0]), bucketColumns_ - 1); ++i)
+            {
+                segmentBuckets_[j*bucketColumns_ + i].push_back(k);
+            }
+        }
+    }
+}
+
+
 std::pair<Foam::scalar, const Foam::mpsScene::segment*>
 Foam::mpsScene::nearest(const mps::Vector& x) const
 {
+    // The candidates: the segments in the buckets of rings of growing
+    // (Chebyshev) radius r around x's bucket, until the nearest found is
+    // closer than any bucket of the next ring (r h away at least), by more
+    // than the tie tolerance; then the scan below over them in index
+    // order, which picks what a scan of every segment picks
+    std::vector<label> candidates;
+    if (!segmentBuckets_.empty())
+    {
+        const long bi = long(std::floor((x[0] - bucketLower_[0])/bucketSide_));
+        const long bj = long(std::floor((x[1] - bucketLower_[1])/bucketSide_));
+        scalar closest = GREAT;
+        for (long r = 0; ; ++r)
+        {
+            for (long j = std::max(bj - r, 0L); j <= std::min(bj + r, bucketRows_ - 1); ++j)
+            {
+                const bool edgeRow = (j == bj - r || j == bj + r);
+                for (long i = std::max(bi - r, 0L); i <= std::min(bi + r, bucketColumns_ - 1); ++i)
+                {
+                    if (!edgeRow && i != bi - r && i != bi + r) continue;
+                    for (const label k : segmentBuckets_[j*bucketColumns_ + i])
+                    {
+                        candidates.push_back(k);
+                        closest = std::min
+                        (
+                            closest,
+                            segmentDistance(x, segments_[k].a, segments_[k].b)
+                        );
+                    }
+                }
+            }
+            const bool allSeen =
+                bi - r <= 0 && bj - r <= 0
+             && bi + r >= bucketColumns_ - 1 && bj + r >= bucketRows_ - 1;
+            if (allSeen || closest + 2*SMALL < r*bucketSide_) break;
+        }
+        std::sort(candidates.begin(), candidates.end());
+        candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+    }
+    else
+    {
+        candidates.resize(segments_.size());
+        std::iota(candidates.begin(), candidates.end(), 0);
+    }
+
     scalar best = GREAT;
     const segment* nearestSegment = nullptr;
-    for (const segment& s : segments_)
+    for (const label k : candidates)
     {
+        const segment& s = segments_[k];
         const scalar d = segmentDistance(x, s.a, s.b);
         // On a tie (a corner) a wall beats an open patch, so the wall layers
         // reach up to the open boundary, and a fixed wall beats a moving

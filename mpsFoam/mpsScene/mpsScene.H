@@ -94,6 +94,16 @@ private:
         //- Boundary faces other than empty ones, as segments
         std::vector<segment> segments_;
 
+        //- segments_ by square bucket (side bucketSide_ from bucketLower_,
+        //  row by row): each segment in every bucket its bounding box
+        //  touches, so nearest searches the buckets around a point
+        //  instead of every segment
+        std::vector<std::vector<label>> segmentBuckets_;
+        mps::Vector bucketLower_;
+        scalar bucketSide_ = 0;
+        long bucketColumns_ = 0, bucketRows_ = 0;
+        void bucketSegments();
+
         //- Patch index -> moving boundary index (or mps::noBoundary)
         labelList boundaryOfPatch_;
 
