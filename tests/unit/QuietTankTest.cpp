@@ -139,6 +139,45 @@ TEST(QuietTank, ConsistentGradientBalancesGravityInAJitteredTank) {
     }
 }
 
+// `consistentRgh` is `consistent` wherever the pressure less its
+// hydrostatic part, p_rgh, varies by less than 5 rho g l0 over a
+// neighbourhood: in the jittered tank at rest the two gradients agree to
+// roundoff; a bump of 4 rho g l0 on one particle still leaves them equal,
+// one of 10 rho g l0 makes the bumped particle's neighbourhood repel it
+// (its gradient changes, by (10 - 5) rho g l0 times the kernel's one-sided
+// sum, which the jitter makes nonzero)
+TEST(QuietTank, DynamicRepulsionActsOnlyBeyondItsThreshold) {
+    Tank tank(0.15);
+    tank.solveAtRest(conditions(true, true));
+    mps::NeumannWallPressure(tank.pnd.radius, l0).assign(tank.state(), tank.particles.pressure);
+    const auto both = [&](std::vector<mps::Vector>& plain, std::vector<mps::Vector>& rgh) {
+        mps::ConsistentGradient(tank.pnd).compute(tank.state(), plain);
+        mps::ConsistentGradient(tank.pnd, true, l0).compute(tank.state(), rgh);
+    };
+    std::vector<mps::Vector> plain, rgh;
+    both(plain, rgh);
+    for (std::size_t i = 0; i < tank.particles.size(); ++i)
+        if (mps::isFluid(tank.particles.kind[i]))
+            EXPECT_NEAR((rgh[i] - plain[i]).norm(), 0.0, 1e-9 * rho * g) << "at rest, particle " << i;
+
+    // A fluid particle in the middle of the tank, away from walls and surface
+    std::size_t middle = 0;
+    double best = 1e9;
+    for (std::size_t i = 0; i < tank.particles.size(); ++i) {
+        if (!mps::isFluid(tank.particles.kind[i])) continue;
+        const double d = (tank.particles.position[i] - mps::Vector(0.5 * width, 0.5 * depth)).norm();
+        if (d < best) best = d, middle = i;
+    }
+    const double head = rho * g * l0;
+    const double rest = tank.particles.pressure[middle];
+    tank.particles.pressure[middle] = rest + 4.0 * head;
+    both(plain, rgh);
+    EXPECT_NEAR((rgh[middle] - plain[middle]).norm(), 0.0, 1e-9 * rho * g) << "a bump below the threshold";
+    tank.particles.pressure[middle] = rest + 10.0 * head;
+    both(plain, rgh);
+    EXPECT_GT((rgh[middle] - plain[middle]).norm(), 1e-3 * rho * g) << "a bump beyond the threshold repels";
+}
+
 // The hydrostatic surface value counts wet wall particles (pressure > 0) as
 // water and dry ones as air: the surface particle in the corner beside a wall
 // that rises above the water gets the full rho g l0/2 (its normal points

@@ -68,7 +68,7 @@ TEST(SchemeRegistry, AWrongNameListsTheValidOnes) {
     const std::string laplacian = unknownNameMessage<mps::LaplacianScheme>();
     EXPECT_NE(laplacian.find("valid: (HL standard)"), std::string::npos) << laplacian;
     const std::string gradient = unknownNameMessage<mps::GradientScheme>();
-    EXPECT_NE(gradient.find("valid: (CMPS consistent corrected standard)"), std::string::npos) << gradient;
+    EXPECT_NE(gradient.find("valid: (CMPS consistent consistentRgh corrected standard)"), std::string::npos) << gradient;
     const std::string surface = unknownNameMessage<mps::FreeSurfaceScheme>();
     EXPECT_NE(surface.find("valid: (distribution mixed neighbourCount numberDensity)"), std::string::npos)
         << surface;

@@ -34,17 +34,44 @@
 // project's choice, made by the stability analysis above; it is not a
 // published scheme. It has no repulsion at all, so it needs a stabilisation
 // against pairing in violent flow (see the README's scheme table).
+//
+// "consistentRgh" adds back the repulsion that the minimum reference of
+// "corrected" gives (Khayyer & Gotoh 2011's p^_i), but measured on the
+// pressure less its hydrostatic part, q = p - rho g.x (p_rgh), and only
+// beyond a threshold:
+//   <grad p>_i = C_i [ sum_j (p_j - p_i) g r_ij / r_ij^2
+//                    + max(0, q_i - q^_i - q_t) sum_j g r_ij / r_ij^2 ],
+//   q^_i = min(q_i, min_j q_j) over the pressure neighbours within re,
+//   q_t = repulsionThreshold rho |g| l0.
+// In water at rest q is uniform (within 0.013 rho g l0 over 20 s in the
+// hydrostatic tank), so the term vanishes and the scheme is "consistent";
+// where the flow moves the water about, q varies by many rho g l0 and the
+// pairs repel as with the minimum reference. Any repulsion at all stirs
+// still water (a repulsive square lattice is unstable to shear: the
+// tutorial's corrected set drifts 18 l0 in 20 s); so does one acting above
+// 1 or 2 rho g l0 (the start's transient exceeds that: the tank at rest
+// moved at 0.2 m/s by t = 3 s), none above 3. The threshold, 5 heads of one
+// spacing, is the smallest of 3, 5, 10, 20 that kept the tank still whose
+// Zhou record at 20 mm was the closest (RMS error 0.414, 0.350, 0.462,
+// 0.453 rho g H; validation/schemes). This project's variant (not
+// published), tried for issue 14: a repulsion that stabilises violent flow
+// without stirring still water.
 #include "mps/schemes/Schemes.hpp"
 
 namespace mps {
 
 class ConsistentGradient : public GradientScheme {
 public:
-    explicit ConsistentGradient(const Kernel& kernel) : kernel_(kernel) {}
+    static constexpr double repulsionThreshold = 5.0; // q_t in rho |g| l0
+    explicit ConsistentGradient(const Kernel& kernel, bool dynamicRepulsion = false, double spacing = 0.0)
+        : kernel_(kernel), dynamicRepulsion_(dynamicRepulsion), spacing_(spacing) {}
     void compute(const StepState& state, std::vector<Vector>& result) const override;
 
 private:
     Kernel kernel_;
+    bool dynamicRepulsion_;
+    double spacing_; // l0 [m]: the repulsion's threshold is rho |g| l0
+    mutable std::vector<double> dynamic_, minimum_; // q and q^ per particle, reused every step
 };
 
 } // namespace mps
