@@ -186,7 +186,8 @@ def case_c(case, solver):
     covered = raw.get("rms_absolute_end", 0.0) >= RMS_WINDOW - 0.02
     if not r["ok"] and not covered:
         return r
-    r.update(rms=raw["rms_absolute"], rms_aligned=raw["rms_aligned"],
+    r.update(rms=raw["rms_absolute"], rms_end=raw["rms_absolute_end"],
+             rms_aligned=raw["rms_aligned"],
              onset=raw["onset"], peak=raw["peak"], peak_tau=raw["peak_tau"],
              peak_ma=ma["peak"], rms_ma=ma["rms_absolute"],
              plateau=raw["plateau"], size=m["size"],

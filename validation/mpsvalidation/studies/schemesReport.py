@@ -131,9 +131,8 @@ def report_verdict(a):
         if r.get("measured"):
             note.append(
                 "its record up to the failure is measured in the table (%s)"
-                % ("the failure came after the tutorial's 0.5 s and after "
-                   "the RMS window closed" if r["t_end"] > 0.5
-                   and r.get("rms_end", 0) >= RMS_WINDOW - 0.02 else
+                % ("the failure came after the RMS window closed"
+                   if r.get("rms_end", 0) >= RMS_WINDOW - 0.02 else
                    "the RMS window covers onset ... onset + %.2f only"
                    % r.get("rms_end", 0)))
         return "".join("; " + n for n in note)
