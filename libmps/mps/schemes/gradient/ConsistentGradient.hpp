@@ -49,11 +49,13 @@
 // pairs repel as with the minimum reference. Any repulsion at all stirs
 // still water (a repulsive square lattice is unstable to shear: the
 // tutorial's corrected set drifts 18 l0 in 20 s); so does one acting above
-// 1 or 2 rho g l0 (the start's transient exceeds that: the tank at rest
-// moved at 0.2 m/s by t = 3 s), none above 3. The threshold, 5 heads of one
-// spacing, is the smallest of 3, 5, 10, 20 that kept the tank still whose
+// 1 or 2 rho g l0 (the tank at rest moved at 0.2 m/s by t = 3 s), none
+// above 3 or 5 (10 and 20 were not run at rest). The threshold, 5 heads of
+// one spacing, is the one of 3, 5, 10, 20 whose
 // Zhou record at 20 mm was the closest (RMS error 0.414, 0.350, 0.462,
-// 0.453 rho g H; validation/schemes). This project's variant (not
+// 0.453 rho g H; measured 2026-12-21 on the tutorials hydrostaticTank and
+// damBreakZhou -coarse with p_rgh, Neumann walls and relaxation 0.05: the
+// README's scheme section). This project's variant (not
 // published), tried for issue 14: a repulsion that stabilises violent flow
 // without stirring still water.
 #include "mps/schemes/Schemes.hpp"
