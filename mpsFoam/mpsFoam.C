@@ -513,7 +513,6 @@ int main(int argc, char *argv[])
             returnReduce(scalar(initial.size() - initial.count(mps::ParticleKind::fluid)), sumOp<scalar>()),
             0
         );
-        scene.buildInteriorMap();
     }
     else
     {
@@ -528,10 +527,10 @@ int main(int argc, char *argv[])
             returnReduce(e.latticePoints, sumOp<scalar>())
         );
         scene.checkWallThickness();
-        scene.buildInteriorMap();
         initial = scene.build(water);
         distribution.dropDuplicates(initial, settings.wallLayers()*settings.spacing());
     }
+    scene.buildInteriorMap();
 
     // A restart cloud must be a good state: no fluid particle behind a wall
     if (restart)

@@ -10,7 +10,6 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <numeric>
 #include <optional>
 
 namespace
@@ -295,8 +294,7 @@ void Foam::mpsScene::bucketSegments()
     bucketSide_ = std::max
     (
         settings_.spacing(),
-        std::sqrt(std::max(size[0]*size[1], sqr(size.maxCoeff()/segments_.size()))
-                 /segments_.size())
+        std::sqrt(size[0]*size[1]/segments_.size())
     );
     bucketLower_ = lo;
     bucketColumns_ = long(size[0]/bucketSide_) + 1;
@@ -325,7 +323,8 @@ Foam::mpsScene::nearest(const mps::Vector& x) const
     // (Chebyshev) radius r around x's bucket, until the nearest found is
     // closer than any bucket of the next ring (r h away at least), by more
     // than the tie tolerance; then the scan below over them in index
-    // order, which picks what a scan of every segment picks
+    // order, which picks what a scan of every segment picks (no segment,
+    // no bucket: no candidate either way)
     std::vector<label> candidates;
     if (!segmentBuckets_.empty())
     {
@@ -358,11 +357,6 @@ Foam::mpsScene::nearest(const mps::Vector& x) const
         }
         std::sort(candidates.begin(), candidates.end());
         candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
-    }
-    else
-    {
-        candidates.resize(segments_.size());
-        std::iota(candidates.begin(), candidates.end(), 0);
     }
 
     scalar best = GREAT;
@@ -403,12 +397,7 @@ mps::Particles Foam::mpsScene::build(const volScalarField& water) const
         mps::Vector(bb.max().x(), bb.max().y())
     };
 
-    if (latticeCells_.cell.empty())
-    {
-        FatalErrorInFunction
-            << "buildInteriorMap() must come before build()" << exit(FatalError);
-    }
-    const latticeCells& cells = latticeCells_;
+    const latticeCells& cells = latticeCellMap();
     auto cellOf = [&](const mps::Vector& x) { return cells.at(x, l0); };
 
     // A lattice point is fluid where the field puts water at the point
@@ -907,6 +896,17 @@ Foam::mpsScene::latticeCells Foam::mpsScene::mapLatticeCells() const
 }
 
 
+const Foam::mpsScene::latticeCells& Foam::mpsScene::latticeCellMap() const
+{
+    if (!latticeCellsMade_)
+    {
+        latticeCells_ = mapLatticeCells();
+        latticeCellsMade_ = true;
+    }
+    return latticeCells_;
+}
+
+
 Foam::label Foam::mpsScene::latticeCells::at
 (
     const mps::Vector& x,
@@ -923,8 +923,7 @@ Foam::label Foam::mpsScene::latticeCells::at
 void Foam::mpsScene::buildInteriorMap()
 {
     const scalar l0 = settings_.spacing();
-    latticeCells_ = mapLatticeCells();
-    const latticeCells& map = latticeCells_;
+    const latticeCells& map = latticeCellMap();
     interiorLower_ = map.lower;
     interiorColumns_ = map.columns;
     interiorRows_ = map.rows;

@@ -173,9 +173,11 @@ private:
         };
         latticeCells mapLatticeCells() const;
 
-        //- The map of mapLatticeCells, made once by buildInteriorMap and
-        //  used again by build (empty before)
-        latticeCells latticeCells_;
+        //- mapLatticeCells, made on first use and kept: the interior map
+        //  and build both place by it
+        const latticeCells& latticeCellMap() const;
+        mutable latticeCells latticeCells_;
+        mutable bool latticeCellsMade_ = false;
 
         //- Squares of side l0 on the lattice (centred on the lattice
         //  points) that lie wholly inside this processor's mesh, row by row
@@ -206,8 +208,7 @@ public:
         void checkWallThickness() const;
 
         //- Set up surelyInside (once the particle estimate has passed: the
-        //  map has a byte per l0 square of the mesh box), and the cell of
-        //  each lattice point that build places particles by: before build
+        //  map has a byte per l0 square of the mesh box)
         void buildInteriorMap();
 
         //- Whether x lies in a lattice square wholly inside the mesh: true
