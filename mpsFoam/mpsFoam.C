@@ -726,6 +726,11 @@ int main(int argc, char *argv[])
             }
         }
 
+        // A decomposed run moves particles between processors every few
+        // steps; before a write it does, so each processor's cloud holds
+        // the particles in its cells
+        if (runTime.writeTime()) simulation.migrateBeforeNextStep();
+
         mps::StepReport report;
         try
         {

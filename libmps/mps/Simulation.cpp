@@ -45,7 +45,7 @@ Simulation::Simulation(Parameters parameters, Particles particles, double startT
     shifting_ = Registry<Shifting>::instance().create(names.shifting, context);
     initialPosition_ = particles_.position;
     acceleration_.assign(particles_.size(), Vector::Zero());
-    gatherGhosts();
+    gatherGhosts(true);
     neighbours_.build(particles_.position, searchRadius());
     numberDensity(particles_.position, neighbours_, numberDensityKernel_.radius, particles_.numberDensity);
     dropGhosts();
@@ -54,6 +54,7 @@ Simulation::Simulation(Parameters parameters, Particles particles, double startT
 void Simulation::sortByCell() {
     stepsSinceSort_ = 0;
     ++layout_;
+    viscousReady_ = false;
     const std::size_t n = particles_.size();
     if (n == 0) return;
     const double h = searchRadius();
@@ -86,18 +87,21 @@ void Simulation::sortByCell() {
     acceleration_.swap(acceleration);
 }
 
-void Simulation::gatherGhosts() {
+void Simulation::gatherGhosts(bool migrate) {
     if (!distribution_.parallel()) return;
     // Ghosts are chosen once a step, before the particles move: the halo
     // covers the operators' radius and two spacings of motion within the step
     const double halo = searchRadius() + 2.0 * parameters_.spacing;
     std::vector<std::size_t> kept;
     const std::size_t before = owned_;
-    owned_ = distribution_.redistribute(particles_, owned_, halo, kept);
+    owned_ = distribution_.redistribute(particles_, owned_, halo, kept, migrate);
     // A particle that came or went changes every process's rows
     bool same = owned_ == before && kept.size() == before;
     for (std::size_t k = 0; same && k < kept.size(); ++k) same = kept[k] == k;
-    if (distribution_.max(same ? 0.0 : 1.0) > 0.0) ++layout_;
+    if (distribution_.max(same ? 0.0 : 1.0) > 0.0) {
+        ++layout_;
+        viscousReady_ = false;
+    }
     const std::size_t n = particles_.size();
     std::vector<Vector> initial(n, Vector::Zero()), acceleration(n, Vector::Zero());
     for (std::size_t k = 0; k < kept.size(); ++k) {
@@ -150,6 +154,7 @@ std::size_t Simulation::removeFluidParticles(const std::vector<char>& drop) {
     acceleration_.swap(acceleration);
     owned_ = particles_.size();
     ++layout_;
+    viscousReady_ = false;
     neighbours_.build(particles_.position, searchRadius());
     return removed;
 }
@@ -177,12 +182,18 @@ StepReport Simulation::advance(double deltaT) {
     //    positions. The viscous term reuses the neighbour list of the previous
     //    step's provisional positions: since then particles moved only by the
     //    pressure correction, and w is continuous and zero at re, so a pair
-    //    crossing the radius in between contributes nothing. A parallel run
-    //    searches again: its ghosts are new every step.
+    //    crossing the radius in between contributes nothing. A parallel run's
+    //    ghosts are new every step, so it applies the term with that list
+    //    at the end of the last step, before they go (the same neighbours
+    //    and values, so the same result), and searches here only where it
+    //    could not (the first step, after a sort, a migration or a removal).
     const Distribution& d = distribution_;
     if (acceleration_.size() != p.size()) acceleration_.assign(p.size(), Vector::Zero());
     if (initialPosition_.size() != p.size()) initialPosition_ = p.position; // particles replaced
-    if (p.size() != owned_) ++layout_;
+    if (p.size() != owned_) {
+        ++layout_;
+        viscousReady_ = false;
+    }
     owned_ = p.size();
     // Every parameters.sortInterval steps the particles are put back in cell order: the
     // water moves, and particles that are neighbours should stay near in
@@ -193,16 +204,27 @@ StepReport Simulation::advance(double deltaT) {
         lap(t.neighbours);
     }
     if (d.parallel()) {
-        gatherGhosts();
+        // Particles change process on the steps that re-sort them (or when
+        // asked), not at every step: in between every process keeps its
+        // rows, and BoomerAMG its hierarchy, as a serial run does
+        const bool migrate = sorted || parameters_.sortInterval == 0 || migrateNext_;
+        migrateNext_ = false;
+        gatherGhosts(migrate);
         report.ghosts = static_cast<std::size_t>(d.sum(static_cast<long>(p.size() - owned_)));
         lap(t.exchange);
-        searchNeighbours();
-        lap(t.neighbours);
-    } else if (sorted || neighbours_.size() != p.size()) {
-        neighbours_.build(p.position, searchRadius()); // particles reordered or replaced
-        lap(t.neighbours);
+        if (!viscousReady_) {
+            searchNeighbours();
+            lap(t.neighbours);
+            laplacian_->apply(p, neighbours_, viscous_);
+        }
+        viscousReady_ = false;
+    } else {
+        if (sorted || neighbours_.size() != p.size()) {
+            neighbours_.build(p.position, searchRadius()); // particles reordered or replaced
+            lap(t.neighbours);
+        }
+        laplacian_->apply(p, neighbours_, viscous_);
     }
-    laplacian_->apply(p, neighbours_, viscous_);
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < owned_; ++i) {
         if (!isFluid(p.kind[i])) continue;
@@ -217,9 +239,17 @@ StepReport Simulation::advance(double deltaT) {
     auto refreshMotion = [&] {
         if (!d.parallel()) return;
         lap(t.operators);
-        d.refresh(p.position);
-        d.refresh(p.velocity);
+        d.refresh(p.position, p.velocity);
         lap(t.exchange);
+    };
+    // After a stage that acted on `changed` pairs here: only if it changed
+    // any particle on any process (one reduction instead of an exchange)
+    auto refreshMotionIf = [&](std::size_t changed) {
+        if (!d.parallel()) return;
+        lap(t.operators);
+        const bool any = d.sum(static_cast<long>(changed)) > 0;
+        lap(t.exchange);
+        if (any) refreshMotion();
     };
     refreshMotion();
     // The other refreshes of the step, timed as exchange too
@@ -237,7 +267,7 @@ StepReport Simulation::advance(double deltaT) {
     searchNeighbours();
     lap(t.neighbours);
     report.stabilisedPairs = stabilisation_->afterProvisionalMove(p, neighbours_, deltaT);
-    refreshMotion();
+    refreshMotionIf(report.stabilisedPairs);
 
     // 3. Implicit stage: number density at the provisional positions, free
     //    surface, and the pressure that restores incompressibility.
@@ -269,8 +299,10 @@ StepReport Simulation::advance(double deltaT) {
     lap(t.operators);
     t.operators -= report.pressure.assemblySeconds + report.pressure.solveSeconds;
     refreshed(p.pressure);
-    wallPressure_->assign(state, p.pressure);
-    refreshed(p.pressure);
+    if (!wallPressure_->solved()) {
+        wallPressure_->assign(state, p.pressure);
+        refreshed(p.pressure);
+    }
     lap(t.operators);
     t.assembly = report.pressure.assemblySeconds;
     t.solve = report.pressure.solveSeconds;
@@ -287,11 +319,20 @@ StepReport Simulation::advance(double deltaT) {
     // The same neighbour list: the correction moves particles far less than
     // the search radius exceeds any stabilisation distance.
     refreshMotion();
-    report.stabilisedPairs += stabilisation_->afterPressureCorrection(p, neighbours_, deltaT);
-    refreshMotion();
-    report.stabilisedPairs += wallPressure_->guard(p, neighbours_, deltaT);
-    refreshMotion();
+    const std::size_t corrected = stabilisation_->afterPressureCorrection(p, neighbours_, deltaT);
+    refreshMotionIf(corrected);
+    const std::size_t guarded = wallPressure_->guard(p, neighbours_, deltaT);
+    refreshMotionIf(guarded);
+    report.stabilisedPairs += corrected + guarded;
     report.shiftedParticles = shifting_->apply(p, neighbours_, surface_, deltaT);
+    if (d.parallel()) {
+        // The next step's viscous term, on the list and ghosts of this one
+        // (the serial run's list at the next step; see stage 1)
+        if (names().shifting != "none") refreshMotion();
+        lap(t.operators);
+        laplacian_->apply(p, neighbours_, viscous_);
+        viscousReady_ = true;
+    }
     dropGhosts();
     checkFinite("pressure correction");
     lap(t.operators);

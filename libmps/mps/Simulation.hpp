@@ -67,12 +67,20 @@ public:
     // Wall particles with boundary index b follow `motion` from their initial positions.
     void setBoundaryMotion(int boundary, BoundaryMotion motion);
 
+    // Parallel runs: the next step starts by migrating particles to the
+    // processes whose part of the domain they are in (as every step that
+    // re-sorts does), so that the state after it has each particle on its
+    // owner; mpsFoam asks for it before a step whose result is written.
+    void migrateBeforeNextStep() { migrateNext_ = true; }
+
     // Take out the fluid particles with drop[i] set (a splash that left the
     // domain); the others keep their order and ids. Returns how many went.
     std::size_t removeFluidParticles(const std::vector<char>& drop);
 
     // This process's particles. Between steps they are the owned ones only
-    // (a step appends ghosts and drops them again). A step may reorder them
+    // (a step appends ghosts and drops them again); in a parallel run an
+    // owned particle may lie beyond its process's part of the domain until
+    // the next migration (every sortInterval steps, and before a write). A step may reorder them
     // (every parameters.sortInterval steps into cell order, with all their values):
     // index i is not the same particle from one step to the next; the id is.
     const Particles& particles() const { return particles_; }
@@ -88,9 +96,10 @@ private:
     // The neighbour lists serve every operator: the larger of the two radii
     double searchRadius() const { return std::max(numberDensityKernel_.radius, laplacianKernel_.radius); }
     const SchemeSettings& names() const { return parameters_.schemes; }
-    // Parallel runs: migrate and append the ghosts (start of a step), and
-    // drop the ghosts (end of a step); ids of the per-particle side arrays follow
-    void gatherGhosts();
+    // Parallel runs: migrate (if asked) and append the ghosts (start of a
+    // step), and drop the ghosts (end of a step); the per-particle side
+    // arrays follow
+    void gatherGhosts(bool migrate);
     void dropGhosts();
     // Put the particles (and the side arrays) in the order of the neighbour
     // search's cells; ids and values follow them
@@ -120,6 +129,10 @@ private:
     Distribution& distribution_;
     std::size_t owned_ = 0; // particles_ [0, owned_) are this process's, the rest ghosts
     int stepsSinceSort_ = 0;
+    bool migrateNext_ = false;
+    // Parallel runs: viscous_ holds the next step's viscous term of the owned
+    // particles, computed at the end of the last step (see advance)
+    bool viscousReady_ = false;
     long layout_ = 0;       // changes whenever the particles' order does (PressurePoisson)
 
     std::vector<BoundaryMotion> motions_;    // indexed by boundary

@@ -1,7 +1,5 @@
 #include "mpsDistribution.H"
 #include "PstreamBuffers.H"
-#include "processorPolyPatch.H"
-#include "emptyPolyPatch.H"
 
 #include <algorithm>
 #include <cmath>
@@ -83,55 +81,6 @@ Foam::mpsDistribution::mpsDistribution
     send_.resize(n);
     ghostStart_.assign(n, 0);
     ghostCount_.assign(n, 0);
-    markProcessorPatches();
-}
-
-
-void Foam::mpsDistribution::markProcessorPatches()
-{
-    const box& mine = meshBoxes_[Pstream::myProcNo()];
-    const scalar grow = 3*spacing_;
-    gridBox_ = {mine.xmin - grow, mine.ymin - grow, mine.xmax + grow, mine.ymax + grow};
-    gridNx_ = Foam::max(label(1), label(std::ceil((gridBox_.xmax - gridBox_.xmin)/spacing_)));
-    gridNy_ = Foam::max(label(1), label(std::ceil((gridBox_.ymax - gridBox_.ymin)/spacing_)));
-    nearProcessor_.assign(gridNx_*gridNy_, 0);
-    const pointField& pts = mesh_.points();
-    const scalar reach = 2*spacing_;
-    for (const polyPatch& pp : mesh_.boundaryMesh())
-    {
-        if (!isA<processorPolyPatch>(pp)) continue;
-        for (const face& f : pp)
-        {
-            scalar x0 = GREAT, y0 = GREAT, x1 = -GREAT, y1 = -GREAT;
-            for (const label pi : f)
-            {
-                x0 = Foam::min(x0, pts[pi].x()); x1 = Foam::max(x1, pts[pi].x());
-                y0 = Foam::min(y0, pts[pi].y()); y1 = Foam::max(y1, pts[pi].y());
-            }
-            const label i0 = Foam::max(label(0), label(std::floor((x0 - reach - gridBox_.xmin)/spacing_)));
-            const label i1 = Foam::min(gridNx_ - 1, label(std::floor((x1 + reach - gridBox_.xmin)/spacing_)));
-            const label j0 = Foam::max(label(0), label(std::floor((y0 - reach - gridBox_.ymin)/spacing_)));
-            const label j1 = Foam::min(gridNy_ - 1, label(std::floor((y1 + reach - gridBox_.ymin)/spacing_)));
-            for (label j = j0; j <= j1; ++j)
-            {
-                for (label i = i0; i <= i1; ++i)
-                {
-                    nearProcessor_[j*gridNx_ + i] = 1;
-                }
-            }
-        }
-    }
-}
-
-
-bool Foam::mpsDistribution::maybeLeft(const mps::Vector& x) const
-{
-    const box& mine = meshBoxes_[Pstream::myProcNo()];
-    if (!mine.near(x, 0)) return true;
-    const label i = label(std::floor((x[0] - gridBox_.xmin)/spacing_));
-    const label j = label(std::floor((x[1] - gridBox_.ymin)/spacing_));
-    if (i < 0 || j < 0 || i >= gridNx_ || j >= gridNy_) return true;
-    return nearProcessor_[j*gridNx_ + i];
 }
 
 
@@ -153,14 +102,17 @@ void Foam::mpsDistribution::migrate
 {
     p.truncate(owned);
     const label n = Pstream::nProcs(), me = Pstream::myProcNo();
+    // Every owned fluid particle is looked up: between migrations (every
+    // few steps) a particle may have travelled any distance from where it
+    // was last found
+    const box& mine = meshBoxes_[me];
     std::vector<std::size_t> candidates;
     for (std::size_t i = 0; i < owned; ++i)
     {
         if
         (
             mps::isFluid(p.kind[i])
-         && maybeLeft(p.position[i])
-         && !inMyCells(p.position[i])
+         && (!mine.near(p.position[i], 0) || !inMyCells(p.position[i]))
         )
         {
             candidates.push_back(i);
@@ -346,20 +298,30 @@ std::size_t Foam::mpsDistribution::redistribute
     mps::Particles& particles,
     const std::size_t owned,
     const double halo,
-    std::vector<std::size_t>& kept
+    std::vector<std::size_t>& kept,
+    const bool migrateNow
 )
 {
-    migrate(particles, owned, kept);
+    if (migrateNow)
+    {
+        migrate(particles, owned, kept);
+    }
+    else
+    {
+        particles.truncate(owned);
+        kept.resize(owned);
+        for (std::size_t i = 0; i < owned; ++i) kept[i] = i;
+    }
     owned_ = particles.size();
     appendGhosts(particles, halo);
     return owned_;
 }
 
 
-template<class T, class Pack, class Unpack>
+template<class Values, class Pack, class Unpack>
 void Foam::mpsDistribution::refreshWith
 (
-    std::vector<T>& values,
+    Values& values,
     Pack packValue,
     Unpack unpackValue
 ) const
@@ -465,6 +427,45 @@ void Foam::mpsDistribution::refresh(std::vector<int>& values) const
         {
             labelList in(is);
             for (std::size_t k = 0; k < count; ++k) v[start + k] = in[k];
+        }
+    );
+}
+
+
+void Foam::mpsDistribution::refresh
+(
+    std::vector<mps::Vector>& first,
+    std::vector<mps::Vector>& second
+) const
+{
+    // The two arrays' values of each ghost, side by side in one message
+    std::vector<mps::Vector>* arrays[2] = {&first, &second};
+    refreshWith
+    (
+        arrays,
+        [](Ostream& os, std::vector<mps::Vector>* const* v, const std::vector<std::size_t>& idx)
+        {
+            scalarList out(4*idx.size());
+            forAll(idx, k)
+            {
+                for (label a = 0; a < 2; ++a)
+                {
+                    out[4*k + 2*a] = (*v[a])[idx[k]][0];
+                    out[4*k + 2*a + 1] = (*v[a])[idx[k]][1];
+                }
+            }
+            os << out;
+        },
+        [](Istream& is, std::vector<mps::Vector>* const* v, std::size_t start, std::size_t count)
+        {
+            scalarList in(is);
+            for (std::size_t k = 0; k < count; ++k)
+            {
+                for (label a = 0; a < 2; ++a)
+                {
+                    (*v[a])[start + k] = mps::Vector(in[4*k + 2*a], in[4*k + 2*a + 1]);
+                }
+            }
         }
     );
 }

@@ -13,18 +13,23 @@ Description
     libmps's mps::Distribution (libmps/mps/parallel/Distribution.hpp) with
     Pstream (PstreamBuffers, reductions).
 
-    Once a step (redistribute):
-    - migration: an owned fluid particle near a processor patch (within
-      2 l0 of one) or outside this processor's mesh's bounding box is
-      looked up in this processor's cells; one that is no longer in them is
-      offered to every processor whose mesh box (grown by l0) holds it, which
-      accepts it if it lies in one of its cells; the lowest accepting
-      processor takes it. A particle no processor's cells hold (splash over
-      the open top, wall and dummy particles) stays with its owner;
-    - ghosts: every owned particle within the halo (the operators' radius and
-      two spacings) of another processor's region, the box around its mesh
-      and its owned particles, is copied there. The plan (which particles go
-      where) is kept for the step's refreshes, which send only the values.
+    At the start of a step (redistribute):
+    - migration, on the steps libmps asks for it (those that re-sort the
+      particles, every sortInterval steps, and those whose result is
+      written): each owned fluid particle is looked up in this processor's
+      cells; one that is no longer in them is offered to every processor
+      whose mesh box (grown by l0) holds it, which accepts it if it lies in
+      one of its cells; the lowest accepting processor takes it. A particle
+      no processor's cells hold (splash over the open top, wall and dummy
+      particles) stays with its owner. Between migrations the owned
+      particles stay as they are, so the pressure equation's rows (and
+      BoomerAMG's hierarchy) stay too; the ghosts follow the particles
+      wherever they go;
+    - ghosts, every step: every owned particle within the halo (the
+      operators' radius and two spacings) of another processor's region,
+      the box around its mesh and its owned particles, is copied there. The
+      plan (which particles go where) is kept for the step's refreshes,
+      which send only the values.
     Boxes rather than the processor patches themselves, so a processor that
     touches another only at a corner, or a splash above the mesh, still gets
     its ghosts; the price is some ghosts more than needed for a subdomain
@@ -81,26 +86,21 @@ class mpsDistribution
         //- Every processor's mesh box (this one's too)
         std::vector<box> meshBoxes_;
 
-        //- Cells of width l0 over this mesh's box: within 2 l0 of a processor
-        //  patch (only particles there can change owner by moving a little)
-        box gridBox_;
-        label gridNx_ = 0, gridNy_ = 0;
-        std::vector<char> nearProcessor_;
-
         //- The ghost plan of this step: per processor the owned indices sent
         //  there, and where the ghosts received from it start and how many
         std::vector<std::vector<std::size_t>> send_;
         std::vector<std::size_t> ghostStart_, ghostCount_;
         std::size_t owned_ = 0;
 
-        void markProcessorPatches();
-        bool maybeLeft(const mps::Vector& x) const;
         bool inMyCells(const mps::Vector& x) const;
         void migrate(mps::Particles& particles, std::size_t owned, std::vector<std::size_t>& kept);
         void appendGhosts(mps::Particles& particles, scalar halo);
 
-        template<class T, class Pack, class Unpack>
-        void refreshWith(std::vector<T>& values, Pack pack, Unpack unpack) const;
+        //- Send each ghost's values from its owner: pack(os, values,
+        //  indices) writes the owned ones, unpack(is, values, start, count)
+        //  reads this processor's ghosts
+        template<class Values, class Pack, class Unpack>
+        void refreshWith(Values& values, Pack pack, Unpack unpack) const;
 
 public:
 
@@ -113,13 +113,19 @@ public:
             mps::Particles& particles,
             std::size_t owned,
             double halo,
-            std::vector<std::size_t>& kept
+            std::vector<std::size_t>& kept,
+            bool migrate
         ) override;
 
         void refresh(std::vector<double>& values) const override;
         void refresh(std::vector<mps::Vector>& values) const override;
         void refresh(std::vector<char>& values) const override;
         void refresh(std::vector<int>& values) const override;
+        void refresh
+        (
+            std::vector<mps::Vector>& first,
+            std::vector<mps::Vector>& second
+        ) const override;
 
         double max(double value) const override;
         double sum(double value) const override;

@@ -14,6 +14,7 @@ the replicate happens to leave unchanged).
 Usage: parallelTest.py TEST_NAME | --list   (ctest runs each name)
 """
 import os
+import re
 import shutil
 import subprocess
 
@@ -111,9 +112,25 @@ def probe_column(case, name, column):
     return t, v[:, column]
 
 
+def hierarchy_kept(case):
+    """(steps whose solve kept BoomerAMG's hierarchy, steps) from the log"""
+    with open(os.path.join(case, "log.mpsFoam")) as f:
+        m = re.findall(r"BoomerAMG hierarchy kept in (\d+) of (\d+) steps", f.read())
+    check(bool(m), "the log of %s reports the BoomerAMG hierarchy kept" % case)
+    return tuple(int(v) for v in m[-1])
+
+
 def test_damBreak():
     serial, replicate, parallel = prepared("damBreak", "damBreak", coarse=True)
     compare_clouds(serial, parallel)
+    # Particles migrate every sortInterval steps, when the serial run
+    # rebuilds its hierarchy too, so the decomposed run keeps it as often
+    # (measured: 484 of 514 steps against the serial run's 487; migrating
+    # at every step 378 of 514, and at 80,000 particles 23 of 801, a water
+    # front crossing the cut rebuilding it at almost every step)
+    (kept, steps), (serialKept, _) = hierarchy_kept(parallel), hierarchy_kept(serial)
+    check(kept >= 0.9 * serialKept, "the decomposed run keeps BoomerAMG's hierarchy in %d of "
+          "%d steps, the serial run in %d (at least 90 %% as many)" % (kept, steps, serialKept))
 
     def figures(case):
         # When the surge front reaches the far wall (the lowest probe's

@@ -25,16 +25,21 @@ public:
 
     virtual bool parallel() const { return false; }
 
-    // The start of a step (and the start of a run): the owned fluid
-    // particles that left this process's part of the domain go to their new
-    // owners, theirs arrive, and the ghosts are appended: every particle of
-    // another process within `halo` [m] of this process's part. On entry
-    // particles holds `owned` owned particles followed by the last ghosts; on
-    // return the owned particles kept (in their order), the arrivals, then
-    // the ghosts. `kept` gets the old indices of the owned particles kept.
-    // Returns the new number of owned particles.
+    // The start of a step (and the start of a run): if `migrate`, the owned
+    // fluid particles that left this process's part of the domain go to
+    // their new owners and theirs arrive; then the ghosts are appended: every
+    // particle of another process within `halo` [m] of this process's region
+    // (its part of the domain and its owned particles, wherever they are). A
+    // step without migration keeps every process's owned particles, so the
+    // pressure equation keeps its rows (and BoomerAMG its hierarchy); an
+    // owned particle then may lie a few steps' travel beyond its process's
+    // part, which the ghosts cover. On entry particles holds `owned` owned
+    // particles followed by the last ghosts; on return the owned particles
+    // kept (in their order), the arrivals, then the ghosts. `kept` gets the
+    // old indices of the owned particles kept. Returns the new number of
+    // owned particles.
     virtual std::size_t redistribute(Particles& particles, std::size_t owned, double /*halo*/,
-                                     std::vector<std::size_t>& kept) {
+                                     std::vector<std::size_t>& kept, bool /*migrate*/ = true) {
         kept.resize(owned);
         std::iota(kept.begin(), kept.end(), std::size_t(0));
         if (particles.size() != owned) particles.permute(kept);
@@ -47,6 +52,8 @@ public:
     virtual void refresh(std::vector<Vector>&) const {}
     virtual void refresh(std::vector<char>&) const {}
     virtual void refresh(std::vector<int>&) const {}
+    // Two arrays in one exchange (positions and velocities)
+    virtual void refresh(std::vector<Vector>&, std::vector<Vector>&) const {}
 
     // Over all processes
     virtual double max(double value) const { return value; }
