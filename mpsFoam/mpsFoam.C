@@ -507,6 +507,35 @@ int main(int argc, char *argv[])
         Info<< "Reading cloud " << settings.cloudName() << " at time "
             << runTime.timeName() << nl << endl;
         initial = mpsCloud::read(mesh, settings.cloudName(), nMoving);
+        const label walls = returnReduce
+        (
+            label(initial.size() - initial.count(mps::ParticleKind::fluid)),
+            sumOp<label>()
+        );
+        if (walls == 0)
+        {
+            // Written with writeWallParticles no: the walls from the mesh
+            // again, each moving wall where its table puts it now
+            mps::Particles placed = scene.buildWalls();
+            distribution.dropDuplicates
+            (
+                placed, settings.wallLayers()*settings.spacing()
+            );
+            mpsWallMotion(settings.dict(), runTime).place
+            (
+                placed, runTime.value(), runTime.deltaTValue()
+            );
+            for (std::size_t i = 0; i < placed.size(); ++i)
+            {
+                initial.add(placed.position[i], placed.kind[i], placed.boundary[i]);
+                initial.id.back() = placed.id[i];
+                initial.velocity.back() = placed.velocity[i];
+            }
+            Info<< "The cloud holds no wall or dummy particles (written with"
+                << " writeWallParticles no): "
+                << returnReduce(label(placed.size()), sumOp<label>())
+                << " placed from the wall patches" << nl << endl;
+        }
         checkMemory
         (
             returnReduce(scalar(initial.count(mps::ParticleKind::fluid)), sumOp<scalar>()),
@@ -621,7 +650,7 @@ int main(int argc, char *argv[])
         << simulation.numberDensityKernel().n0 << nl << endl;
 
     const scalar sceneCpu = runTime.elapsedCpuTime();
-    mpsCloud cloud(mesh, settings.cloudName());
+    mpsCloud cloud(mesh, settings.cloudName(), settings.writeWallParticles());
     cloud.update(particles, midPlaneZ);
     mpsProbes probes(settings.dict(), runTime, scene, settings.spacing());
     if (!restart)

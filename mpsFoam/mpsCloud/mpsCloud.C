@@ -3,30 +3,49 @@
 #include "tetIndices.H"
 #include "OSspecific.H"
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include "HashSet.H"
 
-Foam::mpsCloud::mpsCloud(const polyMesh& mesh, const word& cloudName)
+Foam::mpsCloud::mpsCloud
+(
+    const polyMesh& mesh,
+    const word& cloudName,
+    const bool wallParticles
+)
 :
     Cloud<passiveParticle>(mesh, cloudName, IDLList<passiveParticle>()),
     grid_(mesh, polyMesh::CELL_TETS),
-    outside_(0)
+    outside_(0),
+    wallParticles_(wallParticles)
 {}
 
 
 void Foam::mpsCloud::update(const mps::Particles& particles, scalar midPlaneZ)
 {
     clear();
-    const label n = particles.size();
-    std::vector<std::size_t> order(n);
+    std::vector<std::size_t> order(particles.size());
     std::iota(order.begin(), order.end(), 0);
+    if (!wallParticles_)
+    {
+        order.erase
+        (
+            std::remove_if
+            (
+                order.begin(), order.end(),
+                [&](std::size_t i) { return !mps::isFluid(particles.kind[i]); }
+            ),
+            order.end()
+        );
+    }
     std::sort
     (
         order.begin(), order.end(),
         [&](std::size_t a, std::size_t b)
         { return particles.id[a] < particles.id[b]; }
     );
+    const label n = order.size();
 
     U_.setSize(n);
     p_.setSize(n);
@@ -133,6 +152,9 @@ mps::Particles Foam::mpsCloud::read
 )
 {
     Cloud<passiveParticle> cloud(mesh, cloudName, false);
+    // A processor whose part held no particle at the write (no water
+    // there, and writeWallParticles no) has no files: it starts empty
+    if (Pstream::parRun() && !found(mesh, cloudName)) return mps::Particles();
     auto io = [&](const word& name)
     {
         return IOobject

@@ -58,13 +58,24 @@ class mpsCloud
         //- Number of fluid particles outside the mesh at the last update
         label outside_;
 
+        //- Whether the wall and dummy particles are written too
+        //  (mpsProperties writeWallParticles)
+        const bool wallParticles_;
+
 public:
 
-        //- Construct empty, registered with the mesh
-        mpsCloud(const polyMesh& mesh, const word& cloudName);
+        //- Construct empty, registered with the mesh; without
+        //  wallParticles it holds the fluid particles only
+        mpsCloud
+        (
+            const polyMesh& mesh,
+            const word& cloudName,
+            bool wallParticles = true
+        );
 
-        //- Replace the cloud's contents by these particles; midPlaneZ puts
-        //  the 2D particles in the mesh's plane
+        //- Replace the cloud's contents by these particles (the fluid
+        //  ones only, without wallParticles); midPlaneZ puts the 2D
+        //  particles in the mesh's plane
         void update(const mps::Particles& particles, scalar midPlaneZ);
 
         //- Fluid particles outside the mesh at the last update (wall and

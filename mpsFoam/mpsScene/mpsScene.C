@@ -386,17 +386,8 @@ Foam::mpsScene::nearest(const mps::Vector& x) const
 mps::Particles Foam::mpsScene::build(const volScalarField& water) const
 {
     const scalar l0 = settings_.spacing();
-    const label layers = settings_.wallLayers();
-    // This processor's part of the mesh (all of it in a serial run); the
-    // lattice and the ids are the whole mesh's
-    const boundBox bb(mesh_.points(), false);
-    const mps::LatticeSpec lattice{l0, origin_, int(layers)};
-    const mps::Box inside
-    {
-        mps::Vector(bb.min().x(), bb.min().y()),
-        mps::Vector(bb.max().x(), bb.max().y())
-    };
-
+    const mps::LatticeSpec lattice{l0, origin_, int(settings_.wallLayers())};
+    const mps::Box inside = partBox();
     const latticeCells& cells = latticeCellMap();
     auto cellOf = [&](const mps::Vector& x) { return cells.at(x, l0); };
 
@@ -422,6 +413,42 @@ mps::Particles Foam::mpsScene::build(const volScalarField& water) const
             << exit(FatalError);
     }
     checkWaterThickness(particles);
+    // Ids are lattice indices: the same particle has the same id in a
+    // serial and a decomposed run, and no two processors give one id twice
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        particles.id[i] = latticeId(particles.position[i]);
+    }
+    const mps::Particles walls = buildWalls();
+    for (std::size_t i = 0; i < walls.size(); ++i)
+    {
+        particles.add(walls.position[i], walls.kind[i], walls.boundary[i]);
+        particles.id.back() = walls.id[i];
+    }
+    return particles;
+}
+
+
+mps::Box Foam::mpsScene::partBox() const
+{
+    const boundBox bb(mesh_.points(), false);
+    return
+    {
+        mps::Vector(bb.min().x(), bb.min().y()),
+        mps::Vector(bb.max().x(), bb.max().y())
+    };
+}
+
+
+mps::Particles Foam::mpsScene::buildWalls() const
+{
+    const scalar l0 = settings_.spacing();
+    const label layers = settings_.wallLayers();
+    const mps::LatticeSpec lattice{l0, origin_, int(layers)};
+    const mps::Box inside = partBox();
+    const latticeCells& cells = latticeCellMap();
+    auto cellOf = [&](const mps::Vector& x) { return cells.at(x, l0); };
+    mps::Particles particles;
 
     // Wall and dummy particles, grouped by the patch they stand behind so
     // a moving wall's particles carry its boundary index.
@@ -431,7 +458,6 @@ mps::Particles Foam::mpsScene::build(const volScalarField& water) const
         inside.lower - mps::Vector::Constant(margin),
         inside.upper + mps::Vector::Constant(margin)
     };
-    std::map<int, mps::Particles> walls;
     mps::Particles wallParticles;
     mps::addWallParticles
     (

@@ -48,6 +48,7 @@ SourceFiles
 #include "treeDataCell.H"
 #include "mpsCellGrid.H"
 #include "mps/core/Particles.hpp"
+#include "mps/scene/Lattice.hpp"
 #include "mps/scene/WallLines.hpp"
 
 #include <cmath>
@@ -187,12 +188,21 @@ private:
         long interiorColumns_ = 0, interiorRows_ = 0;
         mps::Vector interiorLower_;
 
+        //- This processor's part of the mesh (all of it in a serial run)
+        //  in the plane; the lattice and the ids are the whole mesh's
+        mps::Box partBox() const;
+
 public:
 
         mpsScene(const fvMesh& mesh, const mpsSettings& settings);
 
         //- Build the particles of the initial state from the water field
+        //  (its fluid particles, then buildWalls')
         mps::Particles build(const volScalarField& water) const;
+
+        //- The wall and dummy particles of the mesh's wall patches, at
+        //  their places at rest (a moving wall's too), with their ids
+        mps::Particles buildWalls() const;
 
         //- What a build from the water field would make, before it is
         //  made: fluid particles (the water's area over l0^2), wall and

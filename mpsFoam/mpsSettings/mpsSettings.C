@@ -95,7 +95,7 @@ Foam::mpsSettings::mpsSettings(const Time& runTime)
         dict_,
         {
             "particleSpacing", "cloudName", "density", "viscosity",
-            "waterField", "wallLayers", "numberDensityRadius",
+            "waterField", "wallLayers", "writeWallParticles", "numberDensityRadius",
             "laplacianRadius", "surfaceThreshold", "courantViolation",
             "pressureSolver", "collision", "dynamicStabilisation", "shifting",
             "schemes",
@@ -114,6 +114,7 @@ Foam::mpsSettings::mpsSettings(const Time& runTime)
     cloudName_ = dict_.getOrDefault<word>("cloudName", "mpsCloud");
     waterField_ = dict_.getOrDefault<word>("waterField", "alpha.water");
     wallLayers_ = dict_.getOrDefault<label>("wallLayers", 3);
+    writeWallParticles_ = dict_.getOrDefault<bool>("writeWallParticles", true);
     if (wallLayers_ < 2)
     {
         FatalIOErrorInFunction(dict_)

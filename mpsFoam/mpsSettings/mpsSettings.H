@@ -117,6 +117,9 @@ private:
 
         //- Wall + dummy layers behind every wall
         label wallLayers_;
+        //- Whether the clouds written hold the wall and dummy particles
+        //  (a restart from one without places them again from the mesh)
+        bool writeWallParticles_;
 
         //- Whether deltaT adapts to maxCo (controlDict adjustTimeStep)
         bool adjustTimeStep_;
@@ -136,6 +139,7 @@ public:
         const word& cloudName() const { return cloudName_; }
         const word& waterField() const { return waterField_; }
         label wallLayers() const { return wallLayers_; }
+        bool writeWallParticles() const { return writeWallParticles_; }
         bool adjustTimeStep() const { return adjustTimeStep_; }
         courantPolicy onCourantViolation() const { return courantPolicy_; }
 

@@ -174,3 +174,22 @@ void Foam::mpsWallMotion::attach(mps::Simulation& simulation) const
         );
     }
 }
+
+
+void Foam::mpsWallMotion::place
+(
+    mps::Particles& particles,
+    const scalar t,
+    const scalar deltaT
+) const
+{
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        const label b = particles.boundary[i];
+        if (b < 0 || b >= patches_.size()) continue;
+        const vector d = displacement(b, t);
+        const vector u = (d - displacement(b, t - deltaT))/deltaT;
+        particles.position[i] += mps::Vector(d.x(), d.y());
+        particles.velocity[i] = mps::Vector(u.x(), u.y());
+    }
+}

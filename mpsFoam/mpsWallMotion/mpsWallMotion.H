@@ -87,6 +87,12 @@ public:
         //- Attach every motion to the simulation
         void attach(mps::Simulation& simulation) const;
 
+        //- Move the particles of moving walls, placed at rest from the
+        //  mesh, to where their tables put them at time t (the mesh at rest
+        //  is displacement zero, as for interFoam's displacementInterpolation),
+        //  with the velocity of the wall over the step deltaT before t
+        void place(mps::Particles& particles, scalar t, scalar deltaT) const;
+
         //- The moving patch names of an mpsProperties dictionary, in order
         static wordList patchNames(const dictionary& mpsProperties);
 };

@@ -33,7 +33,7 @@ add_script_tests(cases "${CMAKE_CURRENT_SOURCE_DIR}/casesTest.py" 900)
 add_script_tests(failure "${CMAKE_CURRENT_SOURCE_DIR}/failureTest.py" 600)
 # mpsFoam -parallel against the serial run: each test runs two processes
 add_script_tests(parallel "${CMAKE_CURRENT_SOURCE_DIR}/parallelTest.py" 900)
-set_tests_properties(parallel.damBreak parallel.hydrostaticTank parallel.slopeTank PROPERTIES PROCESSORS 2)
+set_tests_properties(parallel.damBreak parallel.damBreakRestart parallel.hydrostaticTank parallel.slopeTank PROPERTIES PROCESSORS 2)
 set_tests_properties(cases.mpsFoam_damBreak PROPERTIES FIXTURES_SETUP mpsDamBreakRun)
 # The coarse flume runs take 3-6 minutes each on an idle machine; the
 # timeout leaves room for a loaded one.

@@ -38,9 +38,10 @@ def fresh_tutorials(name):
     return dest
 
 
-def run(args, cwd, log=None, expect_success=True):
+def run(args, cwd, log=None, expect_success=True, env_extra=None):
+    env = dict(os.environ, **env_extra) if env_extra else None
     result = subprocess.run(args, cwd=cwd, stdout=subprocess.PIPE,
-                            stderr=subprocess.STDOUT, text=True)
+                            stderr=subprocess.STDOUT, text=True, env=env)
     if log:
         with open(os.path.join(cwd, log), "w") as f:
             f.write(result.stdout)
@@ -199,6 +200,53 @@ def test_mpsFoam_restart():
           "restarted probes write under postProcessing/wallPressure/0.1")
     moved = abs(after["positions"] - before["positions"]).max()
     check(0 < moved < 0.5, "particles moved on from the written state (max %.3f m)" % moved)
+
+
+def test_mpsFoam_restartWithoutWallParticles():
+    """writeWallParticles no: the clouds hold the fluid particles only, and
+    a restart from one places the wall and dummy particles again from the
+    wall patches, the paddle's where its table puts it, so the run goes on
+    as the uninterrupted one (the coarse flume, 100 + 100 steps against
+    200, pressure tolerance 1e-10): measured largest gap 3.8e-9 m, where a
+    restart from a cloud with its walls gives 3.1e-9 m (positions read
+    back at 12 digits, a new BoomerAMG hierarchy)."""
+    base = fresh_tutorials("mpsFoam_restartWithoutWallParticles")
+    case = os.path.join(base, "mpsFoam", "breakingWaveStep")
+    run(["./Allrun", "-coarse"], case, log="log.prep", env_extra={"NOSOLVE": "1"})
+    with open(os.path.join(case, "constant", "mpsProperties"), "a") as f:
+        f.write("\npressureSolver { tolerance 1e-10; }\n")
+    for entry, value in (("writeControl", "timeStep"), ("stopAt", "nextWrite"),
+                         ("writePrecision", "12")):
+        foam_dict(case, "system/controlDict", entry, value)
+    runs = {}
+    for kind, interval, walls in (("whole", "200", "yes"), ("restarted", "100", "no")):
+        runs[kind] = os.path.join(base, kind)
+        shutil.copytree(case, runs[kind])
+        foam_dict(runs[kind], "system/controlDict", "writeInterval", interval)
+        with open(os.path.join(runs[kind], "constant", "mpsProperties"), "a") as f:
+            f.write("writeWallParticles %s;\n" % walls)
+        run(["mpsFoam"], runs[kind], log="log.mpsFoam")
+    r = runs["restarted"]
+    first = foamio.list_times(r, cloud="mpsCloud")[-1]
+    kinds = foamio.read_cloud(r, first, fields=("kind",))["kind"]
+    check(len(kinds) > 0 and (kinds == 0).all(),
+          "the cloud at t = %s s holds the %d fluid particles only" % (first, len(kinds)))
+    foam_dict(r, "system/controlDict", "startFrom", "latestTime")
+    result = run(["mpsFoam"], r, log="log.mpsFoam.restart")
+    check("placed from the wall patches" in result.stdout,
+          "the restart places the wall and dummy particles from the wall patches")
+    w = runs["whole"]
+    whole = foamio.list_times(w, cloud="mpsCloud")[-1]
+    end = foamio.list_times(r, cloud="mpsCloud")[-1]
+    check(abs(float(whole) - float(end)) < 1e-9, "both end after 200 steps (%s and %s s)" % (whole, end))
+    a = foamio.read_cloud(w, whole, fields=("id", "kind"))
+    b = foamio.read_cloud(r, end, fields=("id", "kind"))
+    fa = {int(i): x for i, x, k in zip(a["id"], a["positions"][:, :2], a["kind"]) if k == 0}
+    fb = {int(i): x for i, x in zip(b["id"], b["positions"][:, :2])}
+    check(set(fa) == set(fb), "the same %d fluid particles" % len(fa))
+    gap = max(np.hypot(*(fa[i] - fb[i])) for i in fa)
+    check(gap <= 1e-8, "every fluid particle within 1e-8 m of the uninterrupted run's "
+          "(largest gap %.2e m)" % gap)
 
 
 def test_mpsFoam_splashOverASideWallIsRemoved():

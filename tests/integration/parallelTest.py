@@ -167,5 +167,63 @@ def test_slopeTank():
     compare_tank_at_rest("slopeTank")
 
 
+def test_damBreakRestart():
+    """A decomposed run stopped after 100 steps and restarted from its
+    decomposed latest time (startFrom latestTime) ends as the uninterrupted
+    decomposed run does: the same particles, every one within 1e-8 m after
+    100 more steps (the restart reads positions written with 12 digits and
+    builds a new BoomerAMG hierarchy, so the two differ by the solver's
+    tolerance, not by a lost or doubled particle). The same with
+    writeWallParticles no, where the process whose part is dry at the
+    write has no cloud files at all and the restart places every wall and
+    dummy particle again from the wall patches (measured: 6.5e-11 m with
+    the walls written, 6.4e-11 m without)."""
+    base = os.path.join(RUNS, "damBreakRestart")
+    shutil.rmtree(base, ignore_errors=True)
+    shutil.copytree(os.path.join(ROOT, "tutorials"), os.path.join(base, "tutorials"),
+                    ignore=shutil.ignore_patterns("log.*", "postProcessing", "[0-9]*[0-9]"))
+    case = os.path.join(base, "tutorials", "mpsFoam", "damBreak")
+    sh("./Allrun -coarse", case, "log.test")   # mesh and water field (and a serial run)
+    sh("foamListTimes -rm && rm -rf log.mpsFoam postProcessing", case, "log.clean")
+    with open(os.path.join(case, "constant", "mpsProperties"), "a") as f:
+        f.write("\npressureSolver { tolerance 1e-10; }\n")
+    for entry, value in (("writeControl", "timeStep"), ("stopAt", "nextWrite"),
+                         ("writePrecision", "12")):
+        sh("foamDictionary -entry %s -set %s system/controlDict" % (entry, value), case, "log.set")
+    runs = {}
+    for kind, interval, walls in (("whole", 200, "yes"), ("restarted", 100, "yes"),
+                                  ("restartedWithoutWalls", 100, "no")):
+        runs[kind] = os.path.join(base, kind)
+        shutil.copytree(case, runs[kind])
+        with open(os.path.join(runs[kind], "constant", "mpsProperties"), "a") as f:
+            f.write("writeWallParticles %s;\n" % walls)
+        sh("foamDictionary -entry writeInterval -set %d system/controlDict && decomposePar -force"
+           " && mpirun -np 2 mpsFoam -parallel > log.mpsFoam 2>&1" % interval, runs[kind], "log.run")
+    sh("reconstructPar", runs["whole"], "log.reconstruct")
+    end = foamio.list_times(runs["whole"], cloud="mpsCloud")[-1]
+    a = clouds_by_id(runs["whole"], end)
+    for kind, expected in (("restarted", "Reading cloud mpsCloud at time"),
+                           ("restartedWithoutWalls", "placed from the wall patches")):
+        r = runs[kind]
+        sh("foamDictionary -entry startFrom -set latestTime system/controlDict && mpirun -np 2 "
+           "mpsFoam -parallel > log.mpsFoam.restart 2>&1 && reconstructPar", r, "log.restart")
+        with open(os.path.join(r, "log.mpsFoam.restart")) as f:
+            check(expected in f.read(), "%s: the restart's log says '%s'" % (kind, expected))
+        last = foamio.list_times(r, cloud="mpsCloud")[-1]
+        check(abs(float(end) - float(last)) < 1e-9,
+              "%s: ends after 200 steps as the uninterrupted run (%s and %s s)" % (kind, last, end))
+        b = clouds_by_id(r, last)
+        if kind == "restartedWithoutWalls":
+            a_fluid = {i: v for i, v in a.items() if v[1] == 0}
+            check(set(b) == set(a_fluid) and all(v[1] == 0 for v in b.values()),
+                  "%s: the cloud holds the same %d fluid particles only" % (kind, len(a_fluid)))
+        else:
+            check(set(a) == set(b) and all(a[i][1] == b[i][1] for i in a),
+                  "%s: the same %d particles (ids and kinds)" % (kind, len(a)))
+        gap = max(np.hypot(*(a[i][0] - b[i][0])) for i in b)
+        check(gap <= POSITION_TOL, "%s: every particle within %g m of the uninterrupted run after "
+              "200 steps (largest gap %.2e m)" % (kind, POSITION_TOL, gap))
+
+
 if __name__ == "__main__":
     main(globals())
