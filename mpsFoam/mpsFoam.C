@@ -491,7 +491,8 @@ int main(int argc, char *argv[])
     // water field is the case's first: its cloud, if any, is the t = 0
     // cloud of an earlier run, and the water field (perhaps changed since)
     // is what the user gave
-    const label nMoving = mpsWallMotion::patchNames(settings.dict()).size();
+    const mpsWallMotion wallMotion(settings.dict(), runTime);
+    const label nMoving = wallMotion.patches().size();
     IOobject waterIO
     (
         settings.waterField(), runTime.timeName(), mesh,
@@ -521,16 +522,8 @@ int main(int argc, char *argv[])
             (
                 placed, settings.wallLayers()*settings.spacing()
             );
-            mpsWallMotion(settings.dict(), runTime).place
-            (
-                placed, runTime.value(), runTime.deltaTValue()
-            );
-            for (std::size_t i = 0; i < placed.size(); ++i)
-            {
-                initial.add(placed.position[i], placed.kind[i], placed.boundary[i]);
-                initial.id.back() = placed.id[i];
-                initial.velocity.back() = placed.velocity[i];
-            }
+            wallMotion.place(placed, runTime.value(), runTime.deltaTValue());
+            initial.append(placed);
             Info<< "The cloud holds no wall or dummy particles (written with"
                 << " writeWallParticles no): "
                 << returnReduce(label(placed.size()), sumOp<label>())
@@ -607,7 +600,6 @@ int main(int argc, char *argv[])
     }
     mps::Simulation& simulation = simulationPtr();
     initial = mps::Particles();
-    const mpsWallMotion wallMotion(settings.dict(), runTime);
     wallMotion.check
     (
         runTime, settings.spacing(), settings.parameters().timeStep.maxCourant,

@@ -54,7 +54,6 @@ Simulation::Simulation(Parameters parameters, Particles particles, double startT
 void Simulation::sortByCell() {
     stepsSinceSort_ = 0;
     ++layout_;
-    viscousReady_ = false;
     const std::size_t n = particles_.size();
     if (n == 0) return;
     const double h = searchRadius();
@@ -98,10 +97,7 @@ void Simulation::gatherGhosts(bool migrate) {
     // A particle that came or went changes every process's rows
     bool same = owned_ == before && kept.size() == before;
     for (std::size_t k = 0; same && k < kept.size(); ++k) same = kept[k] == k;
-    if (distribution_.max(same ? 0.0 : 1.0) > 0.0) {
-        ++layout_;
-        viscousReady_ = false;
-    }
+    if (distribution_.max(same ? 0.0 : 1.0) > 0.0) ++layout_;
     const std::size_t n = particles_.size();
     std::vector<Vector> initial(n, Vector::Zero()), acceleration(n, Vector::Zero());
     for (std::size_t k = 0; k < kept.size(); ++k) {
@@ -154,7 +150,6 @@ std::size_t Simulation::removeFluidParticles(const std::vector<char>& drop) {
     acceleration_.swap(acceleration);
     owned_ = particles_.size();
     ++layout_;
-    viscousReady_ = false;
     neighbours_.build(particles_.position, searchRadius());
     return removed;
 }
@@ -190,10 +185,7 @@ StepReport Simulation::advance(double deltaT) {
     const Distribution& d = distribution_;
     if (acceleration_.size() != p.size()) acceleration_.assign(p.size(), Vector::Zero());
     if (initialPosition_.size() != p.size()) initialPosition_ = p.position; // particles replaced
-    if (p.size() != owned_) {
-        ++layout_;
-        viscousReady_ = false;
-    }
+    if (p.size() != owned_) ++layout_;
     owned_ = p.size();
     // Every parameters.sortInterval steps the particles are put back in cell order: the
     // water moves, and particles that are neighbours should stay near in
@@ -212,12 +204,12 @@ StepReport Simulation::advance(double deltaT) {
         gatherGhosts(migrate);
         report.ghosts = static_cast<std::size_t>(d.sum(static_cast<long>(p.size() - owned_)));
         lap(t.exchange);
-        if (!viscousReady_) {
+        if (viscousLayout_ != layout_) {
             searchNeighbours();
             lap(t.neighbours);
             laplacian_->apply(p, neighbours_, viscous_);
         }
-        viscousReady_ = false;
+        viscousLayout_ = -1;
     } else {
         if (sorted || neighbours_.size() != p.size()) {
             neighbours_.build(p.position, searchRadius()); // particles reordered or replaced
@@ -331,7 +323,7 @@ StepReport Simulation::advance(double deltaT) {
         if (names().shifting != "none") refreshMotion();
         lap(t.operators);
         laplacian_->apply(p, neighbours_, viscous_);
-        viscousReady_ = true;
+        viscousLayout_ = layout_;
     }
     dropGhosts();
     checkFinite("pressure correction");

@@ -131,8 +131,9 @@ private:
     int stepsSinceSort_ = 0;
     bool migrateNext_ = false;
     // Parallel runs: viscous_ holds the next step's viscous term of the owned
-    // particles, computed at the end of the last step (see advance)
-    bool viscousReady_ = false;
+    // particles, computed at the end of the last step (see advance), while
+    // the particles keep the layout it was computed in (-1: none)
+    long viscousLayout_ = -1;
     long layout_ = 0;       // changes whenever the particles' order does (PressurePoisson)
 
     std::vector<BoundaryMotion> motions_;    // indexed by boundary

@@ -419,12 +419,7 @@ mps::Particles Foam::mpsScene::build(const volScalarField& water) const
     {
         particles.id[i] = latticeId(particles.position[i]);
     }
-    const mps::Particles walls = buildWalls();
-    for (std::size_t i = 0; i < walls.size(); ++i)
-    {
-        particles.add(walls.position[i], walls.kind[i], walls.boundary[i]);
-        particles.id.back() = walls.id[i];
-    }
+    particles.append(buildWalls());
     return particles;
 }
 

@@ -14,6 +14,17 @@ void Particles::add(const Vector& x, ParticleKind k, int boundaryIndex) {
     boundary.push_back(boundaryIndex);
 }
 
+void Particles::append(const Particles& other) {
+    auto extend = [](auto& to, const auto& from) { to.insert(to.end(), from.begin(), from.end()); };
+    extend(position, other.position);
+    extend(velocity, other.velocity);
+    extend(pressure, other.pressure);
+    extend(numberDensity, other.numberDensity);
+    extend(kind, other.kind);
+    extend(id, other.id);
+    extend(boundary, other.boundary);
+}
+
 std::size_t Particles::count(ParticleKind k) const {
     return static_cast<std::size_t>(std::count(kind.begin(), kind.end(), k));
 }

@@ -31,6 +31,9 @@ public:
     // Append one particle; its id is the current size unless given.
     void add(const Vector& x, ParticleKind k, int boundaryIndex = noBoundary);
 
+    // Append every particle of `other` with all its values (ids included)
+    void append(const Particles& other);
+
     std::size_t count(ParticleKind k) const;
 
     // Reorder every array so that new index i holds old index order[i]; an
