@@ -17,8 +17,15 @@
 //       extrapolated to it (Adami, Hu & Adams 2012, J. Comput. Phys. 231,
 //       eq. 27, with the MPS weight w of the number-density radius):
 //           p_w = sum_f w_wf (p_f + rho (g - a_w) . (x_w - x_f)) / sum_f w_wf,
-//       clamped at zero like the fluid's, zero where no fluid is near (a dry
-//       wall): the gradient, the probes and the output read this value.
+//       zero where no fluid is near (a dry wall): the gradient, the probes
+//       and the output read this value. It is not clamped at zero as the
+//       fluid's is: a wall particle just above the water takes the surface
+//       particles' pressure continued upward, below zero, which is what
+//       keeps p_rgh level across the wall there. Clamped, the corner
+//       particles beside the wall are pushed off it, and hydrostaticTank
+//       with the still set (gradient consistentRgh, p_rgh, neumann,
+//       relaxation 0.05) goes from 0.06 % noise and 0.20 l0 of drift over
+//       20 s to 48.9 % and 24 l0 (measured 2026-12-21).
 //       A hydrostatic column is an exact discrete solution next to a wall,
 //       which "solved" is not (its wall rows hold the fluid's source, the
 //       truncated wall stencil and p = 0 wherever a dry wall particle reads
