@@ -93,6 +93,19 @@ bool Foam::mpsDistribution::inMyCells(const mps::Vector& x) const
 }
 
 
+void Foam::mpsDistribution::keepOwned
+(
+    mps::Particles& particles,
+    const std::size_t owned,
+    std::vector<std::size_t>& kept
+)
+{
+    particles.truncate(owned);
+    kept.resize(owned);
+    for (std::size_t i = 0; i < owned; ++i) kept[i] = i;
+}
+
+
 void Foam::mpsDistribution::migrate
 (
     mps::Particles& p,
@@ -118,13 +131,12 @@ void Foam::mpsDistribution::migrate
             candidates.push_back(i);
         }
     }
-    kept.clear();
     if (returnReduce(label(candidates.size()), sumOp<label>()) == 0)
     {
-        kept.resize(owned);
-        for (std::size_t i = 0; i < owned; ++i) kept[i] = i;
+        keepOwned(p, owned, kept);
         return;
     }
+    kept.clear();
 
     // 1. Offer each candidate to the processors whose mesh box holds it
     std::vector<DynamicList<scalar>> reals(n);
@@ -308,9 +320,7 @@ std::size_t Foam::mpsDistribution::redistribute
     }
     else
     {
-        particles.truncate(owned);
-        kept.resize(owned);
-        for (std::size_t i = 0; i < owned; ++i) kept[i] = i;
+        keepOwned(particles, owned, kept);
     }
     owned_ = particles.size();
     appendGhosts(particles, halo);
@@ -367,28 +377,8 @@ void Foam::mpsDistribution::refresh(std::vector<double>& values) const
 
 void Foam::mpsDistribution::refresh(std::vector<mps::Vector>& values) const
 {
-    refreshWith
-    (
-        values,
-        [](Ostream& os, const std::vector<mps::Vector>& v, const std::vector<std::size_t>& idx)
-        {
-            scalarList out(2*idx.size());
-            forAll(idx, k)
-            {
-                out[2*k] = v[idx[k]][0];
-                out[2*k + 1] = v[idx[k]][1];
-            }
-            os << out;
-        },
-        [](Istream& is, std::vector<mps::Vector>& v, std::size_t start, std::size_t count)
-        {
-            scalarList in(is);
-            for (std::size_t k = 0; k < count; ++k)
-            {
-                v[start + k] = mps::Vector(in[2*k], in[2*k + 1]);
-            }
-        }
-    );
+    std::vector<mps::Vector>* arrays[1] = {&values};
+    refreshVectors(arrays, 1);
 }
 
 
@@ -438,32 +428,45 @@ void Foam::mpsDistribution::refresh
     std::vector<mps::Vector>& second
 ) const
 {
-    // The two arrays' values of each ghost, side by side in one message
     std::vector<mps::Vector>* arrays[2] = {&first, &second};
+    refreshVectors(arrays, 2);
+}
+
+
+void Foam::mpsDistribution::refreshVectors
+(
+    std::vector<mps::Vector>* const* arrays,
+    const label count
+) const
+{
+    // The arrays' values of each ghost side by side in one message: 2 count
+    // scalars a ghost
+    const label width = 2*count;
     refreshWith
     (
         arrays,
-        [](Ostream& os, std::vector<mps::Vector>* const* v, const std::vector<std::size_t>& idx)
+        [&](Ostream& os, std::vector<mps::Vector>* const* v, const std::vector<std::size_t>& idx)
         {
-            scalarList out(4*idx.size());
+            scalarList out(width*idx.size());
             forAll(idx, k)
             {
-                for (label a = 0; a < 2; ++a)
+                for (label a = 0; a < count; ++a)
                 {
-                    out[4*k + 2*a] = (*v[a])[idx[k]][0];
-                    out[4*k + 2*a + 1] = (*v[a])[idx[k]][1];
+                    out[width*k + 2*a] = (*v[a])[idx[k]][0];
+                    out[width*k + 2*a + 1] = (*v[a])[idx[k]][1];
                 }
             }
             os << out;
         },
-        [](Istream& is, std::vector<mps::Vector>* const* v, std::size_t start, std::size_t count)
+        [&](Istream& is, std::vector<mps::Vector>* const* v, std::size_t start, std::size_t n)
         {
             scalarList in(is);
-            for (std::size_t k = 0; k < count; ++k)
+            for (std::size_t k = 0; k < n; ++k)
             {
-                for (label a = 0; a < 2; ++a)
+                for (label a = 0; a < count; ++a)
                 {
-                    (*v[a])[start + k] = mps::Vector(in[4*k + 2*a], in[4*k + 2*a + 1]);
+                    (*v[a])[start + k] =
+                        mps::Vector(in[width*k + 2*a], in[width*k + 2*a + 1]);
                 }
             }
         }

@@ -94,6 +94,8 @@ class mpsDistribution
 
         bool inMyCells(const mps::Vector& x) const;
         void migrate(mps::Particles& particles, std::size_t owned, std::vector<std::size_t>& kept);
+        //- No particle changes processor: keep the owned ones, in order
+        static void keepOwned(mps::Particles& particles, std::size_t owned, std::vector<std::size_t>& kept);
         void appendGhosts(mps::Particles& particles, scalar halo);
 
         //- Send each ghost's values from its owner: pack(os, values,
@@ -101,6 +103,9 @@ class mpsDistribution
         //  reads this processor's ghosts
         template<class Values, class Pack, class Unpack>
         void refreshWith(Values& values, Pack pack, Unpack unpack) const;
+
+        //- refreshWith for `count` arrays of vectors in one message
+        void refreshVectors(std::vector<mps::Vector>* const* arrays, label count) const;
 
 public:
 
