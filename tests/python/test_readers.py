@@ -84,6 +84,35 @@ def test_execution_time_of_both_solvers(data):
     assert foamio.log_info(data("vofCase"), "mpsFoam") == (None, None)
 
 
+def test_execution_time_adds_the_segments_of_a_restarted_log(tmp_path):
+    # a run to t = 4.49 s and its restart appended: ExecutionTime falls
+    # back, so the first segment's last value is added
+    log = tmp_path / "log.mpsFoam"
+    log.write_text("ExecutionTime = 10.5 s  ClockTime = 12 s\n"
+                   "ExecutionTime = 2823.05 s  ClockTime = 7109 s\n"
+                   "Reading cloud mpsCloud at time 4.487542\n"
+                   "ExecutionTime = 2.28 s  ClockTime = 2 s\n"
+                   "ExecutionTime = 2935.55 s  ClockTime = 3664 s\n")
+    cpu, clock = foamio.execution_time(str(log))
+    assert cpu == pytest.approx(2823.05 + 2935.55)
+    assert clock == pytest.approx(7109 + 3664)
+
+
+def test_read_probes_joins_a_restart(tmp_path):
+    # the run wrote t = 0.1 ... 0.4 into NAME/0; restarted from t = 0.3 it
+    # writes NAME/0.3, whose rows replace the first run's from 0.3 on
+    head = "# Probe 0 (0.1 0 0.005)\n# Probe 1 (0.1 0.1 0.005)\n#  Time\n"
+    for start, rows in (("0", [(0.1, 1, 2), (0.2, 3, 4), (0.3, 5, 6), (0.4, 7, 8)]),
+                        ("0.3", [(0.3, 50, 60), (0.4, 70, 80), (0.5, 90, 100)])):
+        folder = tmp_path / "postProcessing" / "bottomPressure" / start
+        folder.mkdir(parents=True)
+        (folder / "p").write_text(head + "".join("%g %g %g\n" % r for r in rows))
+    pts, t, v = foamio.read_probes(str(tmp_path / "postProcessing" / "bottomPressure" / "0" / "p"))
+    assert pts.shape == (2, 3)
+    assert list(t) == [0.1, 0.2, 0.3, 0.4, 0.5]
+    assert list(v[:, 0]) == [1, 3, 50, 70, 90]
+
+
 def test_n_cells(data):
     assert foamio.n_cells(data("vofCase")) == 1600
     assert foamio.n_cells(data("mpsCase")) is None

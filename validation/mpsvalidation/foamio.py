@@ -60,14 +60,30 @@ def list_times(case_dir, cloud=None):
 _PROBE = re.compile(r"#\s*Probe\s+\d+\s*\(([^)]*)\)(.*)")
 
 
-def read_probes(path):
-    """Parse an OpenFOAM probes file (scalar or vector/tensor field).
+def _restart_segments(path):
+    """The files a probe-type function object wrote for one run and its
+    restarts: path is .../postProcessing/NAME/START/FILE, and each restart
+    writes .../NAME/<its start time>/FILE.  [(start, file)] in start
+    order; path alone when its folder is not a time."""
+    folder, name = os.path.split(path)
+    parent, start = os.path.split(folder)
+    try:
+        float(start)
+    except ValueError:
+        return [(None, path)]
+    segments = []
+    for entry in os.listdir(parent) if os.path.isdir(parent) else []:
+        candidate = os.path.join(parent, entry, name)
+        try:
+            segments.append((float(entry), candidate))
+        except ValueError:
+            continue
+    segments = [seg for seg in segments if os.path.isfile(seg[1])]
+    return sorted(segments) or [(None, path)]
 
-    Returns (points [nProbe x 3], times [nt], values) with values
-    [nt x nProbe] for a scalar field and [nt x nProbe x nComponents]
-    otherwise.  Rows of a restarted run that repeat earlier times are
-    dropped (the later row wins); probes marked "Not Found" come back NaN.
-    """
+
+def _read_probe_file(path):
+    """(points, lost flags, rows) of one probes file."""
     points, lost, rows = [], [], []
     with open(path) as f:
         for line in f:
@@ -81,6 +97,29 @@ def read_probes(path):
                 continue
             rows.append([float(v) for v in
                          line.replace("(", " ").replace(")", " ").split()])
+    return points, lost, rows
+
+
+def read_probes(path):
+    """Parse an OpenFOAM probes file (scalar or vector/tensor field).
+
+    Returns (points [nProbe x 3], times [nt], values) with values
+    [nt x nProbe] for a scalar field and [nt x nProbe x nComponents]
+    otherwise.  A run restarted from a later time writes its probes to
+    postProcessing/NAME/<that time>/: those files are joined on, each
+    replacing the rows of the ones before it from its start time on (as a
+    restart replaces the run's later writes).  Rows of a restarted run that
+    repeat earlier times are dropped (the later row wins); probes marked
+    "Not Found" come back NaN.
+    """
+    points, lost, rows = [], [], []
+    for start, file in _restart_segments(path):
+        p, l, r = _read_probe_file(file)
+        if start is not None:
+            rows = [row for row in rows if row[0] < start]
+        if not points:
+            points, lost = p, l
+        rows += r
     if not rows:
         return np.array(points, ndmin=2), np.empty(0), np.empty((0, len(points)))
     ncol = len(rows[0])
@@ -221,19 +260,26 @@ _EXEC = re.compile(r"ExecutionTime\s*=\s*([-+.\deE]+)\s*s"
 def execution_time(log_path):
     """(ExecutionTime, ClockTime) in s from the last such line of a log.
 
+    A log that goes on after a restart (the restarted run's output appended:
+    its ExecutionTime starts again from zero) counts every segment: each
+    time the value falls, the segment before it is added.
     (None, None) if the log has none; ClockTime None if not on that line.
     """
     last = None
+    done_cpu, done_clock = 0.0, 0.0
     with open(log_path, errors="replace") as f:
         for line in f:
             if "ExecutionTime" in line:
                 m = _EXEC.search(line)
                 if m:
+                    if last is not None and float(m.group(1)) < float(last.group(1)):
+                        done_cpu += float(last.group(1))
+                        done_clock += float(last.group(2)) if last.group(2) else 0.0
                     last = m
     if last is None:
         return None, None
-    clock = float(last.group(2)) if last.group(2) else None
-    return float(last.group(1)), clock
+    clock = done_clock + float(last.group(2)) if last.group(2) else None
+    return done_cpu + float(last.group(1)), clock
 
 
 def log_info(case, solver):
