@@ -67,19 +67,11 @@ def _restart_segments(path):
     order; path alone when its folder is not a time."""
     folder, name = os.path.split(path)
     parent, start = os.path.split(folder)
-    try:
-        float(start)
-    except ValueError:
+    if not (_is_time_name(start) and os.path.isdir(parent)):
         return [(None, path)]
-    segments = []
-    for entry in os.listdir(parent) if os.path.isdir(parent) else []:
-        candidate = os.path.join(parent, entry, name)
-        try:
-            segments.append((float(entry), candidate))
-        except ValueError:
-            continue
+    segments = [(float(t), os.path.join(parent, t, name)) for t in list_times(parent)]
     segments = [seg for seg in segments if os.path.isfile(seg[1])]
-    return sorted(segments) or [(None, path)]
+    return segments or [(None, path)]
 
 
 def _read_probe_file(path):
