@@ -320,7 +320,7 @@ StepReport Simulation::advance(double deltaT) {
     if (d.parallel()) {
         // The next step's viscous term, on the list and ghosts of this one
         // (the serial run's list at the next step; see stage 1)
-        if (names().shifting != "none") refreshMotion();
+        refreshMotionIf(report.shiftedParticles);
         lap(t.operators);
         laplacian_->apply(p, neighbours_, viscous_);
         viscousLayout_ = layout_;
