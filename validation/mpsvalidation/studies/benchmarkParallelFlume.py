@@ -6,22 +6,21 @@ the step, against the serial run: issue 15's fault case.
 Six runs of tutorials/mpsFoam/breakingWaveStep -coarse with the pressure
 tolerance at 1e-10 and a cloud every 50 steps: serial, four serial replicates
 (maxCo and maxDeltaT x 0.90, 0.95, 1.05 and 1.10) and two processes with
-`method manual`, the
-cells with x > X (default 2.85 m, the middle of the step) on the second
+`method manual`, the cells with x > X (default 2.85 m, the middle of the step) on the second
 (decomposition.write_cut).  Writes DIR/parallelFlume.md (default
 validation/benchmark/results/): after 50 steps the largest distance between
 a particle and its serial twin (matched by id), the particles at the last
 common write, and the figures of the wall record (first pressure above
 rho g H, largest wall pressure, peak force) of each run, the parallel run's
 difference from the serial one beside the replicates' spread.  About 20 minutes
-of CPU.
+of CPU.  A part of the benchmark study, imported by it only.
 
 Why four replicates: a breaking impact's largest wall pressure moves with
 the last bits of a run, and the parallel run is one more such perturbation.
 If it is a sample of the same spread, the chance that it lies beyond the
 largest of N replicates' differences is 1/(N + 1): 33 % with the two
 replicates of 2026-12-21 (x 0.95, x 1.05), 20 % with four.  The four were
-fixed before the rerun that compared against them.  A part of the benchmark study, imported by it only.
+fixed before the rerun that compared against them.
 """
 
 import os
