@@ -12,8 +12,8 @@ validation/benchmark/results/): after 50 steps the largest distance between
 a particle and its serial twin (matched by id), the particles at the last
 common write, and the figures of the wall record (first pressure above
 rho g H, largest wall pressure, peak force) of each run, the parallel run's
-difference from the serial one beside the replicates' spread.  About 20 minutes
-of CPU.  A part of the benchmark study, imported by it only.
+difference from the serial one beside the replicates' spread.  About 11
+minutes of CPU, 10 of wall time (2026-12-21).  A part of the benchmark study, imported by it only.
 
 Why four replicates: a breaking impact's largest wall pressure moves with
 the last bits of a run, and the parallel run is one more such perturbation.
