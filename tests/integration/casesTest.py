@@ -239,10 +239,8 @@ def test_mpsFoam_restartWithoutWallParticles():
     whole = foamio.list_times(w, cloud="mpsCloud")[-1]
     end = foamio.list_times(r, cloud="mpsCloud")[-1]
     check(abs(float(whole) - float(end)) < 1e-9, "both end after 200 steps (%s and %s s)" % (whole, end))
-    a = foamio.read_cloud(w, whole, fields=("id", "kind"))
-    b = foamio.read_cloud(r, end, fields=("id", "kind"))
-    fa = {int(i): x for i, x, k in zip(a["id"], a["positions"][:, :2], a["kind"]) if k == 0}
-    fb = {int(i): x for i, x in zip(b["id"], b["positions"][:, :2])}
+    fa = {i: x for i, (x, k) in foamio.cloud_by_id(w, whole).items() if k == 0}
+    fb = {i: x for i, (x, _) in foamio.cloud_by_id(r, end).items()}
     check(set(fa) == set(fb), "the same %d fluid particles" % len(fa))
     gap = max(np.hypot(*(fa[i] - fb[i])) for i in fa)
     check(gap <= 1e-8, "every fluid particle within 1e-8 m of the uninterrupted run's "

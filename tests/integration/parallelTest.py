@@ -79,22 +79,17 @@ def prepared(name, tutorial, coarse):
     return serial, runs["replicate"], par
 
 
-def clouds_by_id(case, time):
-    c = foamio.read_cloud(case, time, fields=("kind", "id"))
-    return {int(i): (x, int(k)) for i, x, k in zip(c["id"], c["positions"][:, :2], c["kind"])}
-
-
 def compare_clouds(serial, parallel):
     times = foamio.list_times(serial, cloud="mpsCloud")
     check(times == foamio.list_times(parallel, cloud="mpsCloud"),
           "the same write times (%d) in both runs" % len(times))
     first = times[1]   # times[0] is the start; times[1] the 50th step
-    a, b = clouds_by_id(serial, first), clouds_by_id(parallel, first)
+    a, b = foamio.cloud_by_id(serial, first), foamio.cloud_by_id(parallel, first)
     check(set(a) == set(b), "the same %d particle ids after 50 steps" % len(a))
     gap = max(np.hypot(*(a[i][0] - b[i][0])) for i in a)
     check(gap <= POSITION_TOL, "every particle within %g m of the serial run after 50 "
           "steps (t = %s s; largest gap %.2e m)" % (POSITION_TOL, first, gap))
-    a, b = clouds_by_id(serial, times[-1]), clouds_by_id(parallel, times[-1])
+    a, b = foamio.cloud_by_id(serial, times[-1]), foamio.cloud_by_id(parallel, times[-1])
     check(set(a) == set(b) and all(a[i][1] == b[i][1] for i in a),
           "the same %d particles (ids and kinds) at the end, t = %s s" % (len(a), times[-1]))
     return times[-1]
@@ -201,7 +196,7 @@ def test_damBreakRestart():
            " && mpirun -np 2 mpsFoam -parallel > log.mpsFoam 2>&1" % interval, runs[kind], "log.run")
     sh("reconstructPar", runs["whole"], "log.reconstruct")
     end = foamio.list_times(runs["whole"], cloud="mpsCloud")[-1]
-    a = clouds_by_id(runs["whole"], end)
+    a = foamio.cloud_by_id(runs["whole"], end)
     for kind, expected in (("restarted", "Reading cloud mpsCloud at time"),
                            ("restartedWithoutWalls", "placed from the wall patches")):
         r = runs[kind]
@@ -212,7 +207,7 @@ def test_damBreakRestart():
         last = foamio.list_times(r, cloud="mpsCloud")[-1]
         check(abs(float(end) - float(last)) < 1e-9,
               "%s: ends after 200 steps as the uninterrupted run (%s and %s s)" % (kind, last, end))
-        b = clouds_by_id(r, last)
+        b = foamio.cloud_by_id(r, last)
         if kind == "restartedWithoutWalls":
             a_fluid = {i: v for i, v in a.items() if v[1] == 0}
             check(set(b) == set(a_fluid) and all(v[1] == 0 for v in b.values()),

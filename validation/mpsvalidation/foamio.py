@@ -216,6 +216,14 @@ def read_cloud(case_dir, time_name, cloud="mpsCloud",
     return out
 
 
+def cloud_by_id(case_dir, time_name, cloud="mpsCloud"):
+    """{id: (x y position, kind)} of a cloud at one written time: runs whose
+    particles are stored in different orders (serial and decomposed, a
+    restart) compared particle by particle."""
+    c = read_cloud(case_dir, time_name, cloud, fields=("kind", "id"))
+    return {int(i): (x, int(k)) for i, x, k in zip(c["id"], c["positions"][:, :2], c["kind"])}
+
+
 # ------------------------------------------------------ dictionaries, logs ---
 
 def read_entry(path, keyword, default=None):

@@ -86,11 +86,6 @@ def wall_figures(case):
                 peak=p.max() / (RHO * G * H), force=force.max())
 
 
-def by_id(case, time):
-    c = foamio.read_cloud(case, time, fields=("kind", "id"))
-    return {int(i): (x, int(k)) for i, x, k in zip(c["id"], c["positions"][:, :2], c["kind"])}
-
-
 def add_arguments(ap):
     """The parallelFlume action's options."""
     ap.add_argument("--out", default=RESULTS)
@@ -110,9 +105,9 @@ def run_action(args):
     s, p = cases["serial"], cases["parallel"]
     times = foamio.list_times(s, cloud="mpsCloud")
     common = [t for t in times if t in set(foamio.list_times(p, cloud="mpsCloud"))]
-    a, b = by_id(s, common[1]), by_id(p, common[1])
+    a, b = foamio.cloud_by_id(s, common[1]), foamio.cloud_by_id(p, common[1])
     gap = max(np.hypot(*(a[i][0] - b[i][0])) for i in a) if set(a) == set(b) else np.nan
-    a, b = by_id(s, common[-1]), by_id(p, common[-1])
+    a, b = foamio.cloud_by_id(s, common[-1]), foamio.cloud_by_id(p, common[-1])
     same = set(a) == set(b) and all(a[i][1] == b[i][1] for i in a)
     f = {k: wall_figures(c) for k, c in cases.items()}
     L = ["# The flume decomposed through the water over the step", "",
