@@ -18,7 +18,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
 import numpy as np  # noqa: E402
 
-from harness import Failure, check, main  # noqa: E402
+from harness import Failure, check, foam_dict, largest_gap, main, restart_runs  # noqa: E402
 from mpsvalidation import (damBreakTank, flumeCase, foamio, gauges,  # noqa: E402
                            metrics, reference, runup, schemeCases, zhouTank)
 
@@ -49,10 +49,6 @@ def run(args, cwd, log=None, expect_success=True, env_extra=None):
         raise Failure("%s failed in %s:\n%s" % (" ".join(args), cwd,
                                                 result.stdout[-3000:]))
     return result
-
-
-def foam_dict(case, path, entry, value):
-    run(["foamDictionary", "-entry", entry, "-set", value, path], case)
 
 
 def execution_time(log_path):
@@ -213,19 +209,9 @@ def test_mpsFoam_restartWithoutWallParticles():
     base = fresh_tutorials("mpsFoam_restartWithoutWallParticles")
     case = os.path.join(base, "mpsFoam", "breakingWaveStep")
     run(["./Allrun", "-coarse"], case, log="log.prep", env_extra={"NOSOLVE": "1"})
-    with open(os.path.join(case, "constant", "mpsProperties"), "a") as f:
-        f.write("\npressureSolver { tolerance 1e-10; }\n")
-    for entry, value in (("writeControl", "timeStep"), ("stopAt", "nextWrite"),
-                         ("writePrecision", "12")):
-        foam_dict(case, "system/controlDict", entry, value)
-    runs = {}
-    for kind, interval, walls in (("whole", "200", "yes"), ("restarted", "100", "no")):
-        runs[kind] = os.path.join(base, kind)
-        shutil.copytree(case, runs[kind])
-        foam_dict(runs[kind], "system/controlDict", "writeInterval", interval)
-        with open(os.path.join(runs[kind], "constant", "mpsProperties"), "a") as f:
-            f.write("writeWallParticles %s;\n" % walls)
-        run(["mpsFoam"], runs[kind], log="log.mpsFoam")
+    runs = restart_runs(case, base, (("whole", 200, "yes"), ("restarted", 100, "no")))
+    for path in runs.values():
+        run(["mpsFoam"], path, log="log.mpsFoam")
     r = runs["restarted"]
     first = foamio.list_times(r, cloud="mpsCloud")[-1]
     kinds = foamio.read_cloud(r, first, fields=("kind",))["kind"]
@@ -239,10 +225,10 @@ def test_mpsFoam_restartWithoutWallParticles():
     whole = foamio.list_times(w, cloud="mpsCloud")[-1]
     end = foamio.list_times(r, cloud="mpsCloud")[-1]
     check(abs(float(whole) - float(end)) < 1e-9, "both end after 200 steps (%s and %s s)" % (whole, end))
-    fa = {i: x for i, (x, k) in foamio.cloud_by_id(w, whole).items() if k == 0}
-    fb = {i: x for i, (x, _) in foamio.cloud_by_id(r, end).items()}
+    fa = {i: v for i, v in foamio.cloud_by_id(w, whole).items() if v[1] == 0}
+    fb = foamio.cloud_by_id(r, end)
     check(set(fa) == set(fb), "the same %d fluid particles" % len(fa))
-    gap = max(np.hypot(*(fa[i] - fb[i])) for i in fa)
+    gap = largest_gap(fa, fb)
     check(gap <= 1e-8, "every fluid particle within 1e-8 m of the uninterrupted run's "
           "(largest gap %.2e m)" % gap)
 

@@ -22,7 +22,7 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
 from mpsvalidation import foamio  # noqa: E402
-from harness import Failure, check, main  # noqa: E402
+from harness import Failure, check, foam_dict, main  # noqa: E402
 
 RUNS = os.path.join(ROOT, "build", "tests", "runs", "failure")
 TANK = os.path.join(ROOT, "tutorials", "mpsFoam", "hydrostaticTank")
@@ -96,10 +96,6 @@ def run(args, cwd, log=None, expect_success=True, timeout=600):
         raise Failure("%s failed (exit %d) in %s:\n%s" % (" ".join(args), result.returncode, cwd,
                                                           result.stdout[-3000:]))
     return result
-
-
-def foam_dict(case, path, entry, value):
-    run(["foamDictionary", "-entry", entry, "-set", value, path], case)
 
 
 def tiny_case(name, xs=(0, 0.2), ys=(0, 0.3), solid=(), patch=open_top, water=((0, 0), (0.2, 0.1)),

@@ -1,7 +1,14 @@
 """What every end-to-end test script here shares: an assertion that prints
-what it checked, and the command line ctest calls (--list, or one test name;
-the last line says PASSED or FAILED, the exit code likewise)."""
+what it checked, the command line ctest calls (--list, or one test name;
+the last line says PASSED or FAILED, the exit code likewise), setting a
+dictionary entry, and the set-up and measure of a restart compared with
+the uninterrupted run."""
+import os
+import shutil
+import subprocess
 import sys
+
+import numpy as np
 
 
 class Failure(Exception):
@@ -12,6 +19,46 @@ def check(condition, message):
     if not condition:
         raise Failure(message)
     print("  ok:", message)
+
+
+def foam_dict(case, path, entry, value):
+    """Set `entry` of the case's dictionary `path` with foamDictionary."""
+    result = subprocess.run(["foamDictionary", "-entry", entry, "-set", value, path], cwd=case,
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    if result.returncode != 0:
+        raise Failure("foamDictionary -entry %s -set %s %s failed in %s:\n%s"
+                      % (entry, value, path, case, result.stdout[-3000:]))
+
+
+def restart_runs(case, base, runs):
+    """Copies of a prepared case for comparing a restart with the
+    uninterrupted run, not yet run: for each (kind, steps, walls) of `runs`
+    base/<kind>, writing every `steps` steps and stopping at its first
+    write, with writeWallParticles `walls` ("yes" or "no").  Every copy
+    solves the pressure to 1e-10 and writes 12 digits, so a restart differs
+    from the uninterrupted run by the solver's tolerance (positions read
+    back, a new BoomerAMG hierarchy) and not by the write's rounding.
+    Returns {kind: path}."""
+    with open(os.path.join(case, "constant", "mpsProperties"), "a") as f:
+        f.write("\npressureSolver { tolerance 1e-10; }\n")
+    for entry, value in (("writeControl", "timeStep"), ("stopAt", "nextWrite"),
+                         ("writePrecision", "12")):
+        foam_dict(case, "system/controlDict", entry, value)
+    paths = {}
+    for kind, steps, walls in runs:
+        paths[kind] = os.path.join(base, kind)
+        shutil.rmtree(paths[kind], ignore_errors=True)
+        shutil.copytree(case, paths[kind])
+        foam_dict(paths[kind], "system/controlDict", "writeInterval", str(steps))
+        with open(os.path.join(paths[kind], "constant", "mpsProperties"), "a") as f:
+            f.write("writeWallParticles %s;\n" % walls)
+    return paths
+
+
+def largest_gap(a, b):
+    """The largest distance [m] between a particle of cloud `b` and its twin
+    (the same id) in `a`; both {id: (position, kind)} (foamio.cloud_by_id)."""
+    return max(float(np.hypot(*(a[i][0] - b[i][0]))) for i in b)
 
 
 def main(namespace):

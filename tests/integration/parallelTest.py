@@ -21,7 +21,7 @@ import subprocess
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
 from mpsvalidation import foamio  # noqa: E402
-from harness import Failure, check, main  # noqa: E402
+from harness import Failure, check, largest_gap, main, restart_runs  # noqa: E402
 import numpy as np  # noqa: E402
 
 RUNS = os.path.join(ROOT, "build", "tests", "runs", "parallel")
@@ -180,20 +180,10 @@ def test_damBreakRestart():
     case = os.path.join(base, "tutorials", "mpsFoam", "damBreak")
     sh("./Allrun -coarse", case, "log.test")   # mesh and water field (and a serial run)
     sh("foamListTimes -rm && rm -rf log.mpsFoam postProcessing", case, "log.clean")
-    with open(os.path.join(case, "constant", "mpsProperties"), "a") as f:
-        f.write("\npressureSolver { tolerance 1e-10; }\n")
-    for entry, value in (("writeControl", "timeStep"), ("stopAt", "nextWrite"),
-                         ("writePrecision", "12")):
-        sh("foamDictionary -entry %s -set %s system/controlDict" % (entry, value), case, "log.set")
-    runs = {}
-    for kind, interval, walls in (("whole", 200, "yes"), ("restarted", 100, "yes"),
-                                  ("restartedWithoutWalls", 100, "no")):
-        runs[kind] = os.path.join(base, kind)
-        shutil.copytree(case, runs[kind])
-        with open(os.path.join(runs[kind], "constant", "mpsProperties"), "a") as f:
-            f.write("writeWallParticles %s;\n" % walls)
-        sh("foamDictionary -entry writeInterval -set %d system/controlDict && decomposePar -force"
-           " && mpirun -np 2 mpsFoam -parallel > log.mpsFoam 2>&1" % interval, runs[kind], "log.run")
+    runs = restart_runs(case, base, (("whole", 200, "yes"), ("restarted", 100, "yes"),
+                                     ("restartedWithoutWalls", 100, "no")))
+    for path in runs.values():
+        sh("decomposePar -force && mpirun -np 2 mpsFoam -parallel > log.mpsFoam 2>&1", path, "log.run")
     sh("reconstructPar", runs["whole"], "log.reconstruct")
     end = foamio.list_times(runs["whole"], cloud="mpsCloud")[-1]
     a = foamio.cloud_by_id(runs["whole"], end)
@@ -215,7 +205,7 @@ def test_damBreakRestart():
         else:
             check(set(a) == set(b) and all(a[i][1] == b[i][1] for i in a),
                   "%s: the same %d particles (ids and kinds)" % (kind, len(a)))
-        gap = max(np.hypot(*(a[i][0] - b[i][0])) for i in b)
+        gap = largest_gap(a, b)
         check(gap <= POSITION_TOL, "%s: every particle within %g m of the uninterrupted run after "
               "200 steps (largest gap %.2e m)" % (kind, POSITION_TOL, gap))
 
