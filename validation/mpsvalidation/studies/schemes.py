@@ -12,6 +12,14 @@ prints one case folder per line for Allrun to run.  RUN/interFoam/ holds the
 interFoam dam break, run once as the reference.  Needs foamDictionary on PATH
 (Make/foamEnvironment).
 
+    python3 -m mpsvalidation schemes perturb CASE --amplitude A [--below Y] [--end T]
+
+perturb: CASE, a study's copy of an mpsFoam tutorial with the schemes to
+test (it is edited and run), started from its lattice with every fluid
+particle moved by a random A l0 (only those below y = Y), run to T; prints
+and writes CASE/perturbedStart.md: the RMS and fastest fluid speed and the
+largest drift at each write (mpsvalidation.perturbedStart says why).
+
 report: reads the finished runs and writes DIR/report.md (default
 results/ next to this script), hydrostatic.csv, damBreak.csv,
 wallPressure_aligned.csv, summary.png, wallPressure.png, hydrostatic.png.
@@ -41,10 +49,13 @@ RUN/<combination>.zhou10mm/),
 with interFoam at 10 mm cells: at 20 mm the late, low impact that every
 combination shares dominates the error; the default is chosen on D.
 """
+import math
 import os
 
-from mpsvalidation.cases import (copy_case, foam_set, scale_time_step,
+from mpsvalidation import perturbedStart
+from mpsvalidation.cases import (copy_case, foam_set, project_path, scale_time_step,
                                  set_allrun_cell_size, study_dir)
+from mpsvalidation.foamio import read_entry
 from mpsvalidation.mpsSchemes import (COMBOS, REPLICATE_FACTOR,
                                       REPLICATE_SUFFIX, REPLICATE_TEXT,
                                       write_schemes)
@@ -109,6 +120,27 @@ def setup(run, only=None, single=False):
     print("\n".join(cases))
 
 
+def perturb(case, amplitude, below, end):
+    spacing = float(read_entry(os.path.join(case, "constant", "mpsProperties"), "particleSpacing"))
+    saved = perturbedStart.prepare(case)
+    moved = 0
+    if amplitude > 0:
+        moved = perturbedStart.perturb_cloud(os.path.join(case, "0", "lagrangian", "mpsCloud"),
+                                             amplitude, spacing, below=below)
+    perturbedStart.run(case, saved, end)
+    lines = ["# %s from its lattice, %d fluid particles moved %g l0 (seed %d)"
+             % (project_path(case), moved, amplitude, perturbedStart.SEED), "",
+             "| t (s) | RMS fluid speed (m/s) | fastest (m/s) | largest drift (l0) |",
+             "|---|---|---|---|"]
+    lines += ["| %g | %.3g | %.3g | %.2f |" % (t, rms, top, drift / spacing)
+              for t, rms, top, drift in perturbedStart.speeds(case)]
+    text = "\n".join(lines) + "\n"
+    with open(os.path.join(case, "perturbedStart.md"), "w") as f:
+        f.write(text)
+    print(text, end="")
+    return 0
+
+
 def main(argv=None):
     ap, sub = command_line("schemes", __doc__)
     s = sub.add_parser("setup", help="copy and configure the cases")
@@ -121,9 +153,16 @@ def main(argv=None):
     r = sub.add_parser("report", help="measure the runs, write the report")
     r.add_argument("run")
     r.add_argument("--out", default=os.path.join(study_dir("schemes"), "results"))
+    q = sub.add_parser("perturb", help="a tank at rest from a disturbed lattice")
+    q.add_argument("case")
+    q.add_argument("--amplitude", type=float, required=True, help="each fluid particle moved A l0")
+    q.add_argument("--below", type=float, default=math.inf, help="only the particles below this y [m]")
+    q.add_argument("--end", type=float, default=20.0, help="end time [s] (20: issue 14's rest figures)")
     args = ap.parse_args(argv)
     if args.cmd == "setup":
         setup(os.path.abspath(args.run),
               [n for n in args.only.split(",") if n] or None, args.single)
         return 0
+    if args.cmd == "perturb":
+        return perturb(os.path.abspath(args.case), args.amplitude, args.below, args.end)
     return report(os.path.abspath(args.run), os.path.abspath(args.out))
