@@ -2,7 +2,7 @@
 
 A scheme set that keeps still water still only because the run starts on
 the exact lattice is not still (README, "Schemes": the still set is
-stirred at t = 21-24 s from the lattice, within 1-20 s when every fluid
+stirred at t = 21-24 s from the lattice, at 1-21 s when every fluid
 particle is moved 1e-2 to 1e-4 l0).  This moves the fluid particles of a
 case's t = 0 cloud by a random a l0 each and runs the case from there:
 
@@ -87,7 +87,9 @@ def perturb_cloud(cloud_dir, amplitude, spacing, seed=SEED, below=math.inf):
 
 def _run(command, case, log):
     with open(os.path.join(case, log), "w") as out:
-        subprocess.run(command, cwd=case, stdout=out, stderr=subprocess.STDOUT, check=True)
+        rc = subprocess.run(command, cwd=case, stdout=out, stderr=subprocess.STDOUT).returncode
+    if rc != 0:
+        raise RuntimeError("%s failed (exit %d) in %s: see %s" % (" ".join(command), rc, case, log))
 
 
 def prepare(case):
