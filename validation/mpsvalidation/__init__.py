@@ -21,6 +21,7 @@ Shared modules (no study imports another study; each imports these):
   damBreakTank  Koshizuka & Oka's dam break: front, wall pressure
   zhouTank      Zhou/Buchner's dam break: wall pressure against Buchner
   schemeCases   the three cases a scheme is measured on (A, B, C)
+  perturbedStart a tank at rest started from a disturbed lattice
   damBreakRuns  the dam break as a study run: methods, setup, measure
   gauges        surface gauges and wall impact of the breaking-wave flume
   flumeCase     one flume run read and measured (MPS or VOF)
