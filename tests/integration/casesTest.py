@@ -18,7 +18,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
 import numpy as np  # noqa: E402
 
-from harness import Failure, check, foam_dict, largest_gap, main, restart_runs  # noqa: E402
+from harness import Failure, check, foam_dict, main, restart_runs  # noqa: E402
 from mpsvalidation import (damBreakTank, flumeCase, foamio, gauges,  # noqa: E402
                            metrics, reference, runup, schemeCases, zhouTank)
 
@@ -228,7 +228,7 @@ def test_mpsFoam_restartWithoutWallParticles():
     fa = {i: v for i, v in foamio.cloud_by_id(w, whole).items() if v[1] == 0}
     fb = foamio.cloud_by_id(r, end)
     check(set(fa) == set(fb), "the same %d fluid particles" % len(fa))
-    gap = largest_gap(fa, fb)
+    gap = foamio.largest_gap(fa, fb)
     check(gap <= 1e-8, "every fluid particle within 1e-8 m of the uninterrupted run's "
           "(largest gap %.2e m)" % gap)
 

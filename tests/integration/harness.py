@@ -1,14 +1,13 @@
 """What every end-to-end test script here shares: an assertion that prints
 what it checked, the command line ctest calls (--list, or one test name;
 the last line says PASSED or FAILED, the exit code likewise), setting a
-dictionary entry, and the set-up and measure of a restart compared with
-the uninterrupted run."""
+dictionary entry, and the set-up of a restart compared with the
+uninterrupted run."""
 import os
 import shutil
-import subprocess
 import sys
 
-import numpy as np
+from mpsvalidation.cases import foam_set
 
 
 class Failure(Exception):
@@ -22,12 +21,8 @@ def check(condition, message):
 
 
 def foam_dict(case, path, entry, value):
-    """Set `entry` of the case's dictionary `path` with foamDictionary."""
-    result = subprocess.run(["foamDictionary", "-entry", entry, "-set", value, path], cwd=case,
-                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    if result.returncode != 0:
-        raise Failure("foamDictionary -entry %s -set %s %s failed in %s:\n%s"
-                      % (entry, value, path, case, result.stdout[-3000:]))
+    """Set `entry` of the case's dictionary `path` (relative to the case)."""
+    foam_set(os.path.join(case, path), entry, value)
 
 
 def restart_runs(case, base, runs):
@@ -53,12 +48,6 @@ def restart_runs(case, base, runs):
         with open(os.path.join(paths[kind], "constant", "mpsProperties"), "a") as f:
             f.write("writeWallParticles %s;\n" % walls)
     return paths
-
-
-def largest_gap(a, b):
-    """The largest distance [m] between a particle of cloud `b` and its twin
-    (the same id) in `a`; both {id: (position, kind)} (foamio.cloud_by_id)."""
-    return max(float(np.hypot(*(a[i][0] - b[i][0]))) for i in b)
 
 
 def main(namespace):

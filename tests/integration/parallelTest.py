@@ -21,7 +21,7 @@ import subprocess
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
 from mpsvalidation import foamio  # noqa: E402
-from harness import Failure, check, largest_gap, main, restart_runs  # noqa: E402
+from harness import Failure, check, main, restart_runs  # noqa: E402
 import numpy as np  # noqa: E402
 
 RUNS = os.path.join(ROOT, "build", "tests", "runs", "parallel")
@@ -86,7 +86,7 @@ def compare_clouds(serial, parallel):
     first = times[1]   # times[0] is the start; times[1] the 50th step
     a, b = foamio.cloud_by_id(serial, first), foamio.cloud_by_id(parallel, first)
     check(set(a) == set(b), "the same %d particle ids after 50 steps" % len(a))
-    gap = max(np.hypot(*(a[i][0] - b[i][0])) for i in a)
+    gap = foamio.largest_gap(a, b)
     check(gap <= POSITION_TOL, "every particle within %g m of the serial run after 50 "
           "steps (t = %s s; largest gap %.2e m)" % (POSITION_TOL, first, gap))
     a, b = foamio.cloud_by_id(serial, times[-1]), foamio.cloud_by_id(parallel, times[-1])
@@ -205,7 +205,7 @@ def test_damBreakRestart():
         else:
             check(set(a) == set(b) and all(a[i][1] == b[i][1] for i in a),
                   "%s: the same %d particles (ids and kinds)" % (kind, len(a)))
-        gap = largest_gap(a, b)
+        gap = foamio.largest_gap(a, b)
         check(gap <= POSITION_TOL, "%s: every particle within %g m of the uninterrupted run after "
               "200 steps (largest gap %.2e m)" % (kind, POSITION_TOL, gap))
 

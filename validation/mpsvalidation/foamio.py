@@ -224,6 +224,12 @@ def cloud_by_id(case_dir, time_name, cloud="mpsCloud"):
     return {int(i): (x, int(k)) for i, x, k in zip(c["id"], c["positions"][:, :2], c["kind"])}
 
 
+def largest_gap(a, b):
+    """The largest distance [m] between a particle of cloud `b` and its twin
+    (the same id) in `a`; both as cloud_by_id returns them."""
+    return max(float(np.hypot(*(a[i][0] - b[i][0]))) for i in b)
+
+
 # ------------------------------------------------------ dictionaries, logs ---
 
 def read_entry(path, keyword, default=None):

@@ -106,7 +106,7 @@ def run_action(args):
     times = foamio.list_times(s, cloud="mpsCloud")
     common = [t for t in times if t in set(foamio.list_times(p, cloud="mpsCloud"))]
     a, b = foamio.cloud_by_id(s, common[1]), foamio.cloud_by_id(p, common[1])
-    gap = max(np.hypot(*(a[i][0] - b[i][0])) for i in a) if set(a) == set(b) else np.nan
+    gap = foamio.largest_gap(a, b) if set(a) == set(b) else np.nan
     a, b = foamio.cloud_by_id(s, common[-1]), foamio.cloud_by_id(p, common[-1])
     same = set(a) == set(b) and all(a[i][1] == b[i][1] for i in a)
     f = {k: wall_figures(c) for k, c in cases.items()}
