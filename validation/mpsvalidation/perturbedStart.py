@@ -24,11 +24,10 @@ import math
 import os
 import re
 import shutil
-import subprocess
 
 import numpy as np
 
-from mpsvalidation import foamio
+from mpsvalidation import foamio, runner
 from mpsvalidation.cases import foam_set
 
 SEED = 1
@@ -85,13 +84,6 @@ def perturb_cloud(cloud_dir, amplitude, spacing, seed=SEED, below=math.inf):
     return moved
 
 
-def _run(command, case, log):
-    with open(os.path.join(case, log), "w") as out:
-        rc = subprocess.run(command, cwd=case, stdout=out, stderr=subprocess.STDOUT).returncode
-    if rc != 0:
-        raise RuntimeError("%s failed (exit %d) in %s: see %s" % (" ".join(command), rc, case, log))
-
-
 def prepare(case):
     """Run the case's Allrun for one step (writeWallParticles no, a write
     every step), then drop everything but its t = 0 cloud; the controlDict
@@ -103,7 +95,7 @@ def prepare(case):
     for entry, value in (("endTime", "1e-4"), ("writeControl", "timeStep"), ("writeInterval", "1")):
         foam_set(control, entry, value)
     # (not a log.* name: the tutorials' Allrun refuses a case that has one)
-    _run(["./Allrun"], case, "perturbedStart.first.out")
+    runner.sh("./Allrun > perturbedStart.first.out 2>&1", case)
     for name in foamio.list_times(case):
         if name != "0":
             shutil.rmtree(os.path.join(case, name))
@@ -122,7 +114,7 @@ def run(case, saved, end_time):
     for entry, value in saved.items():
         foam_set(control, entry, value)
     foam_set(control, "endTime", str(end_time))
-    _run(["mpsFoam"], case, "log.mpsFoam")
+    runner.sh("mpsFoam > log.mpsFoam 2>&1", case)
 
 
 def speeds(case, cloud="mpsCloud"):
