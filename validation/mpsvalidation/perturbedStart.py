@@ -86,16 +86,21 @@ def perturb_cloud(cloud_dir, amplitude, spacing, seed=SEED, below=math.inf):
 
 def prepare(case):
     """Run the case's Allrun for one step (writeWallParticles no, a write
-    every step), then drop everything but its t = 0 cloud; the controlDict
-    entries it changed are returned, to be restored by run()."""
+    every step), then drop everything but its t = 0 cloud.  The controlDict
+    entries that step needs are put back as they were, whether it ran or
+    failed."""
     control = os.path.join(case, "system", "controlDict")
     saved = {k: foamio.read_entry(control, k) for k in ("endTime", "writeControl", "writeInterval")}
     with open(os.path.join(case, "constant", "mpsProperties"), "a") as f:
         f.write("\nwriteWallParticles no;  // perturbedStart: the cloud holds the fluid only\n")
-    for entry, value in (("endTime", "1e-4"), ("writeControl", "timeStep"), ("writeInterval", "1")):
-        foam_set(control, entry, value)
-    # (not a log.* name: the tutorials' Allrun refuses a case that has one)
-    runner.sh("./Allrun > perturbedStart.first.out 2>&1", case)
+    try:
+        for entry, value in (("endTime", "1e-4"), ("writeControl", "timeStep"), ("writeInterval", "1")):
+            foam_set(control, entry, value)
+        # (not a log.* name: the tutorials' Allrun refuses a case that has one)
+        runner.sh("./Allrun > perturbedStart.first.out 2>&1", case)
+    finally:
+        for entry, value in saved.items():
+            foam_set(control, entry, value)
     for name in foamio.list_times(case):
         if name != "0":
             shutil.rmtree(os.path.join(case, name))
@@ -105,15 +110,11 @@ def prepare(case):
     water = os.path.join(case, "0", "alpha.water")
     if os.path.exists(water):
         os.remove(water)
-    return saved
 
 
-def run(case, saved, end_time):
-    """mpsFoam from the t = 0 cloud to end_time, the controlDict as it was."""
-    control = os.path.join(case, "system", "controlDict")
-    for entry, value in saved.items():
-        foam_set(control, entry, value)
-    foam_set(control, "endTime", str(end_time))
+def run(case, end_time):
+    """mpsFoam from the t = 0 cloud to end_time."""
+    foam_set(os.path.join(case, "system", "controlDict"), "endTime", str(end_time))
     runner.sh("mpsFoam > log.mpsFoam 2>&1", case)
 
 

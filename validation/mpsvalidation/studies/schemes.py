@@ -122,12 +122,12 @@ def setup(run, only=None, single=False):
 
 def perturb(case, amplitude, below, end):
     spacing = float(read_entry(os.path.join(case, "constant", "mpsProperties"), "particleSpacing"))
-    saved = perturbedStart.prepare(case)
+    perturbedStart.prepare(case)
     moved = 0
     if amplitude > 0:
         moved = perturbedStart.perturb_cloud(os.path.join(case, "0", "lagrangian", "mpsCloud"),
                                              amplitude, spacing, below=below)
-    perturbedStart.run(case, saved, end)
+    perturbedStart.run(case, end)
     lines = ["# %s from its lattice, %d fluid particles moved %g l0 (seed %d)"
              % (project_path(case), moved, amplitude, perturbedStart.SEED), "",
              "| t (s) | RMS fluid speed (m/s) | fastest (m/s) | largest drift (l0) |",
