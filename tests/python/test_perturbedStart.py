@@ -58,13 +58,3 @@ def test_the_same_seed_moves_the_same_way_and_below_leaves_the_top(data, tmp_pat
     after = foamio.read_cloud(third, "0.1")["positions"]
     assert (after[2] == before[2]).all()
     assert math.hypot(*(after[1] - before[1])[:2]) == pytest.approx(1e-3, rel=1e-8)
-
-
-def test_the_cloud_is_the_one_mpsProperties_names(tmp_path):
-    constant = tmp_path / "case" / "constant"
-    constant.mkdir(parents=True)
-    props = constant / "mpsProperties"
-    props.write_text("particleSpacing 0.01;\n")
-    assert perturbedStart.cloud_name(str(tmp_path / "case")) == "mpsCloud"   # mpsFoam's default
-    props.write_text("particleSpacing 0.01;\ncloudName  tankCloud;  // renamed\n")
-    assert perturbedStart.cloud_name(str(tmp_path / "case")) == "tankCloud"

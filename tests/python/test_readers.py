@@ -175,3 +175,13 @@ def test_reference_records_are_read_and_sorted():
     assert len(tb) == len(pb) > 50 and (np.diff(tb) >= 0).all()
     T, Z = reference.martin_moyce()
     assert T[0] < T[-1] and Z.min() >= 1.0
+
+
+def test_the_cloud_is_the_one_mpsProperties_names(tmp_path):
+    constant = tmp_path / "case" / "constant"
+    constant.mkdir(parents=True)
+    props = constant / "mpsProperties"
+    props.write_text("particleSpacing 0.01;\n")
+    assert foamio.cloud_name(str(tmp_path / "case")) == "mpsCloud"   # mpsFoam's default
+    props.write_text("particleSpacing 0.01;\ncloudName  tankCloud;  // renamed\n")
+    assert foamio.cloud_name(str(tmp_path / "case")) == "tankCloud"

@@ -40,7 +40,7 @@ def mps_front(case):
     rightmost fluid particle with y < 2 l0, plus l0/2."""
     props = os.path.join(case, "constant", "mpsProperties")
     l0 = float(foamio.read_entry(props, "particleSpacing"))
-    cloud = foamio.read_entry(props, "cloudName", "mpsCloud")
+    cloud = foamio.cloud_name(case)
     ts, xs = [], []
     for name in foamio.list_times(case, cloud):
         c = foamio.read_cloud(case, name, cloud, fields=("kind",))

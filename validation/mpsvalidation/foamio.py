@@ -325,11 +325,16 @@ def n_cells(case):
     return None
 
 
+def cloud_name(case):
+    """The case's cloud: constant/mpsProperties' cloudName (mpsCloud by
+    default, as mpsFoam reads it)."""
+    return str(read_entry(os.path.join(case, "constant", "mpsProperties"), "cloudName", "mpsCloud"))
+
+
 def particle_counts(case):
     """{fluid, wall, dummy, total} from the first written cloud ({} when no
     cloud is written)."""
-    props = os.path.join(case, "constant", "mpsProperties")
-    cloud = read_entry(props, "cloudName", "mpsCloud")
+    cloud = cloud_name(case)
     times = list_times(case, cloud)
     if not times:
         return {}

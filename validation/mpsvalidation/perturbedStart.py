@@ -7,7 +7,7 @@ particle is moved 1e-2 to 1e-4 l0).  This moves the fluid particles of a
 case's t = 0 cloud by a random a l0 each and runs the case from there:
 
     perturbedStart.prepare(CASE)          one step, the t = 0 cloud kept
-    cloud = perturbedStart.cloud_name(CASE)          (mpsProperties' cloudName)
+    cloud = foamio.cloud_name(CASE)                  (mpsProperties' cloudName)
     perturbedStart.perturb_cloud(CASE + "/0/lagrangian/" + cloud, a, l0)
     perturbedStart.run(CASE, end_time)    mpsFoam from that cloud
     perturbedStart.speeds(CASE, cloud)    per written time: t, RMS and
@@ -40,13 +40,6 @@ def _list_body(text):
     if not m:
         raise ValueError("no 'N (' list found")
     return text[:m.start()], int(m.group(1)), text[m.end():]
-
-
-def cloud_name(case):
-    """The case's cloud: constant/mpsProperties' cloudName (mpsCloud by
-    default, as mpsFoam reads it)."""
-    return str(foamio.read_entry(os.path.join(case, "constant", "mpsProperties"),
-                                 "cloudName", "mpsCloud"))
 
 
 def perturb_cloud(cloud_dir, amplitude, spacing, seed=SEED, below=math.inf):

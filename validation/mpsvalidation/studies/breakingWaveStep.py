@@ -141,8 +141,7 @@ def take_snapshots(a):
     pt_v = phase_times(flat(a.rows_v), vof["arrival"], par, c)
     snaps, snap_err = (None, "skipped (--no-snapshots)")
     if not args.no_snapshots:
-        cloud = foamio.read_entry(os.path.join(args.mps_case, "constant", "mpsProperties"),
-                                  "cloudName", "mpsCloud")
+        cloud = foamio.cloud_name(args.mps_case)
         show_m = snapshots.distinct_written(
             pt_m, [float(t) for t in foamio.list_times(args.mps_case, cloud)])
         show_v = snapshots.distinct_written(

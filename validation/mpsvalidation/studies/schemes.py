@@ -55,7 +55,7 @@ import os
 from mpsvalidation import perturbedStart
 from mpsvalidation.cases import (copy_case, foam_set, project_path, scale_time_step,
                                  set_allrun_cell_size, study_dir)
-from mpsvalidation.foamio import read_entry
+from mpsvalidation.foamio import cloud_name, read_entry
 from mpsvalidation.mpsSchemes import (COMBOS, REPLICATE_FACTOR,
                                       REPLICATE_SUFFIX, REPLICATE_TEXT,
                                       write_schemes)
@@ -123,7 +123,7 @@ def setup(run, only=None, single=False):
 def perturb(case, amplitude, below, end):
     spacing = float(read_entry(os.path.join(case, "constant", "mpsProperties"), "particleSpacing"))
     perturbedStart.prepare(case)
-    cloud = perturbedStart.cloud_name(case)
+    cloud = cloud_name(case)
     moved = 0
     if amplitude > 0:
         moved = perturbedStart.perturb_cloud(os.path.join(case, "0", "lagrangian", cloud),
